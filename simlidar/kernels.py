@@ -18,9 +18,16 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["actor_rays", "actor_windows", "finish_pixels", "merge_actor_hits", "sensor_rays", "static_attributes"]
+from . import embree
+
+__all__ = [
+    "actor_windows", "finish_pixels", "finish_rows", "sensor_rays", "trace_actor_rows", "trace_static_rows",
+]  # fmt: skip
 
 _JIT = {"nogil": True, "cache": True, "error_model": "numpy"}
+# Helpers called per pixel take scalars, not arrays, and are inlined: a call that passes arrays costs
+# reference counting (atomic operations) on each of them, which per pixel costs more than the work.
+_INLINE = {**_JIT, "inline": "always"}
 
 
 # Taylor coefficients, as products rather than divisions: a division costs several multiplies.
@@ -74,45 +81,76 @@ def sensor_rays(dirs, u, axis, angle, r1, delta_w, offset, dirs_w, origin_w, a, 
 
 
 @njit(**_JIT)
-def static_attributes(prim, dirs_w, semantic, reflectivity, normals, label, reflect, cos_inc, instance, velocity, a, b):
-    """What the static rays of pixels [a, b) hit: class, reflectivity, |cos incidence| (0 on a miss);
-    instance and velocity start at 0 (the static world's) for the actors to overwrite."""
-    for i in range(a, b):
-        instance[i] = 0
-        velocity[i, 0], velocity[i, 1], velocity[i, 2] = 0.0, 0.0, 0.0
-        f = prim[i]
-        if f < 0:
-            label[i], reflect[i], cos_inc[i] = 0, 0.0, 0.0
-            continue
-        label[i] = semantic[f]
-        reflect[i] = reflectivity[f]
-        cos_inc[i] = abs(normals[f, 0] * dirs_w[i, 0] + normals[f, 1] * dirs_w[i, 1] + normals[f, 2] * dirs_w[i, 2])
+def trace_static_rows(
+    isect, scene, rayhit, first, step, width, dirs, u, axis, angle, r1, delta_w, offset, far, semantic,
+    reflectivity, normals, dirs_w, origin_w, dist, label, reflect, cos_inc, instance, velocity,
+):  # fmt: skip
+    """Rays of rows first, first + step, ... (as :func:`sensor_rays`), cast against the static world.
+
+    ``isect`` is ``embree.INTERSECT``, ``scene`` the static BVH (0: an empty world) and ``rayhit``
+    the thread's ``embree.new_rayhit()``; rays go at most ``far``. Per pixel: the hit distance
+    (``inf`` for none), the class, reflectivity and |cos incidence| of the face hit (0 on a miss);
+    instance and velocity start at 0 (the static world's) for the actors to overwrite.
+    """
+    address = rayhit.ctypes.data
+    rows = dist.size // width
+    for row in range(first, rows, step):
+        sensor_rays(dirs, u, axis, angle, r1, delta_w, offset, dirs_w, origin_w, row * width, (row + 1) * width)
+        for i in range(row * width, (row + 1) * width):
+            instance[i] = 0
+            velocity[i, 0], velocity[i, 1], velocity[i, 2] = 0.0, 0.0, 0.0
+            f = -1
+            if scene != 0:
+                t, f = embree.intersect(
+                    isect, scene, address, origin_w[i, 0], origin_w[i, 1], origin_w[i, 2],
+                    dirs_w[i, 0], dirs_w[i, 1], dirs_w[i, 2], far,
+                )  # fmt: skip
+            if f < 0:
+                dist[i] = np.inf
+                label[i], reflect[i], cos_inc[i] = 0, 0.0, 0.0
+                continue
+            dist[i] = t
+            label[i] = semantic[f]
+            reflect[i] = reflectivity[f]
+            cos_inc[i] = abs(
+                normals[f, 0] * dirs_w[i, 0] + normals[f, 1] * dirs_w[i, 1] + normals[f, 2] * dirs_w[i, 2]
+            )
 
 
 @njit(**_JIT)
-def actor_rays(
-    order, r_first, nrow, j_first, ncol, width, near, e, b_vec, rt, axis, angle, box_lo, box_hi, u, dirs_w, dist,
-    pix, who, origin, direction, limit,
+def trace_actor_rows(
+    isect, scenes, rayhit, first, step, width, order, r_first, nrow, j_first, ncol, near, e, b_vec, rt, axis, angle,
+    box_lo, box_hi, u, dirs_w, asset, face_offset, semantic, reflectivity, normals, instance_ids, rot0, rot1,
+    pos0, pos1, period, dist, label, reflect, cos_inc, instance, velocity,
 ):  # fmt: skip
-    """Rays of every actor's window, in that actor's frame at their firing times.
+    """Cast the pixels of rows first, first + step, ... that lie in actors' windows against those actors.
 
-    Actors are visited in ``order`` (grouped by asset), each over its window rows
-    [r_first, r_first + nrow) x columns j_first + [0, ncol) (mod width). A pixel whose static
-    hit ``dist`` is no farther than the actor's ``near`` distance is skipped: it cannot see
-    the actor. The actor at time u is R(u) = R1 Exp(u * angle * axis), t(u) = t1 + u (t1 - t0),
-    and a ray becomes o = Exp(-u w) (u * e - b), d = Exp(-u w) rt d_w (see lidar.py; ``rt`` takes
-    world-axis directions into the actor's frame at the sweep's end). A ray
-    that misses the actor's bounding box (box_lo, box_hi in its frame, grown by 1 mm) before
-    ``dist`` is dropped: it cannot hit the actor, and an Embree call costs more than this test.
-    Writes pixel, actor, origin, direction and limit (= dist) into the output arrays and
-    returns how many rays it wrote.
+    Actors are visited in ``order``, each over its window rows [r_first, r_first + nrow) x
+    columns j_first + [0, ncol) (mod width), and cast against their asset's BVH (``scenes``,
+    indexed by ``asset``) in their own frame at the pixel's firing time, cut at the nearest hit
+    so far: a hit replaces what the pixel holds only if strictly nearer, so of two actors at
+    exactly the same range the first in ``order`` wins. A pixel already nearer than the actor's
+    ``near`` distance cannot see it and is skipped.
+
+    The actor at time u is R(u) = R1 Exp(u * angle * axis), t(u) = t1 + u (t1 - t0), and a ray
+    becomes o = Exp(-u w) (u * e - b), d = Exp(-u w) rt d_w (see lidar.py; ``rt`` takes
+    world-axis directions into the actor's frame at the sweep's end). A ray that misses the
+    actor's bounding box (box_lo, box_hi in its frame, grown by 1 mm) is not cast: the test
+    costs less than an Embree call.
+
+    A hit writes distance, class, reflectivity, |cos incidence| (asset face normals, in the
+    asset's frame, against the ray there), instance id and velocity: the chord of the material
+    point between the actor's start and end poses (rot0/pos0, rot1/pos1: actor -> end frame)
+    over the sweep's period.
     """
-    m = 0
+    address = rayhit.ctypes.data
     for oi in range(order.size):
         k = order[oi]
         kx, ky, kz = axis[k, 0], axis[k, 1], axis[k, 2]
-        for rr in range(nrow[k]):
-            row = r_first[k] + rr
+        scene = scenes[asset[k]]
+        lo, hi = (box_lo[k, 0], box_lo[k, 1], box_lo[k, 2]), (box_hi[k, 0], box_hi[k, 1], box_hi[k, 2])
+        row = r_first[k] + (first - r_first[k]) % step  # this job's first row in the window
+        while row < r_first[k] + nrow[k]:
             for cc in range(ncol[k]):
                 p = row * width + (j_first[k] + cc) % width
                 lim = dist[p]
@@ -138,20 +176,33 @@ def actor_rays(
                         dy * c + (kz * dx - kx * dz) * s + ky * kd,
                         dz * c + (kx * dy - ky * dx) * s + kz * kd,
                     )
-                if not _meets_box(ox, oy, oz, dx, dy, dz, box_lo[k], box_hi[k], lim):
+                if not _meets_box(ox, oy, oz, dx, dy, dz, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], lim):
                     continue
-                pix[m], who[m], limit[m] = p, k, lim
-                origin[m, 0], origin[m, 1], origin[m, 2] = ox, oy, oz
-                direction[m, 0], direction[m, 1], direction[m, 2] = dx, dy, dz
-                m += 1
-    return m
+                # Embree gets the ray in float32, as the BVH is; the hit point below uses the same values.
+                ox, oy, oz = np.float32(ox), np.float32(oy), np.float32(oz)
+                dx, dy, dz = np.float32(dx), np.float32(dy), np.float32(dz)
+                t, f = embree.intersect(isect, scene, address, ox, oy, oz, dx, dy, dz, lim)
+                if f < 0 or not t < lim:
+                    continue
+                g = face_offset[asset[k]] + f
+                dist[p] = t
+                label[p] = semantic[g]
+                reflect[p] = reflectivity[g]
+                cos_inc[p] = abs(normals[g, 0] * dx + normals[g, 1] * dy + normals[g, 2] * dz)
+                instance[p] = instance_ids[k]
+                bx, by, bz = float(ox) + float(t) * dx, float(oy) + float(t) * dy, float(oz) + float(t) * dz
+                for j in range(3):
+                    end = rot1[k, j, 0] * bx + rot1[k, j, 1] * by + rot1[k, j, 2] * bz + pos1[k, j]
+                    start = rot0[k, j, 0] * bx + rot0[k, j, 1] * by + rot0[k, j, 2] * bz + pos0[k, j]
+                    velocity[p, j] = (end - start) / period
+            row += step
 
 
-@njit(**_JIT)
-def _meets_box(ox, oy, oz, dx, dy, dz, lo, hi, far):
+@njit(**_INLINE)
+def _meets_box(ox, oy, oz, dx, dy, dz, lo_x, lo_y, lo_z, hi_x, hi_y, hi_z, far):
     """Slab test: does the ray o + t d, 0 <= t <= far, meet the box [lo, hi] grown by 1 mm?"""
     t0, t1 = 0.0, float(far)
-    for o, d, a, b in ((ox, dx, lo[0], hi[0]), (oy, dy, lo[1], hi[1]), (oz, dz, lo[2], hi[2])):
+    for o, d, a, b in ((ox, dx, lo_x, hi_x), (oy, dy, lo_y, hi_y), (oz, dz, lo_z, hi_z)):
         a -= 1e-3
         b += 1e-3
         if d == 0.0:
@@ -165,48 +216,6 @@ def _meets_box(ox, oy, oz, dx, dy, dz, lo, hi, far):
         if t0 > t1:
             return False
     return True
-
-
-@njit(**_JIT)
-def merge_actor_hits(
-    count, pix, who, origin, direction, t_hit, prim, asset, face_offset, semantic, reflectivity, normals,
-    instance_ids, rot0, rot1, pos0, pos1, period, dist, label, reflect, cos_inc, instance, velocity, changed,
-):  # fmt: skip
-    """Write actor hits nearer than what a pixel already holds (static world or another actor);
-    list the pixels written in ``changed`` and return how many there are (a pixel may repeat).
-
-    In candidate order, so that of two actors at exactly the same range the first one wins.
-    The hit point's velocity is the chord of its material point between the actor's start
-    and end poses (rot0/pos0, rot1/pos1: actor -> end frame), divided by the sweep's period.
-    """
-    n_changed = 0
-    for i in range(count):
-        f = prim[i]
-        if f < 0:
-            continue
-        p = pix[i]
-        t = t_hit[i]
-        if not t < dist[p]:
-            continue
-        changed[n_changed] = p
-        n_changed += 1
-        k = who[i]
-        g = face_offset[asset[k]] + f
-        dist[p] = t
-        label[p] = semantic[g]
-        reflect[p] = reflectivity[g]
-        cos_inc[p] = abs(
-            normals[g, 0] * direction[i, 0] + normals[g, 1] * direction[i, 1] + normals[g, 2] * direction[i, 2]
-        )
-        instance[p] = instance_ids[k]
-        bx = float(origin[i, 0]) + float(t) * direction[i, 0]
-        by = float(origin[i, 1]) + float(t) * direction[i, 1]
-        bz = float(origin[i, 2]) + float(t) * direction[i, 2]
-        for j in range(3):
-            end = rot1[k, j, 0] * bx + rot1[k, j, 1] * by + rot1[k, j, 2] * bz + pos1[k, j]
-            start = rot0[k, j, 0] * bx + rot0[k, j, 1] * by + rot0[k, j, 2] * bz + pos0[k, j]
-            velocity[p, j] = (end - start) / period
-    return n_changed
 
 
 # Acklam's normal quantile (see sensor.effects).
@@ -248,22 +257,19 @@ def _normal(word):
 
 @njit(**_JIT)
 def finish_pixels(
-    pixels, a, b, dist, reflect, cos_inc, bits, noise_std, use_noise, use_intensity, use_drop, use_cut,
+    a, b, dist, reflect, cos_inc, bits, noise_std, use_noise, use_intensity, use_drop, use_cut,
     attenuation, near_field, threshold, keep_scale, min_range, max_range, u, shift, r1, dirs_w,
     out_range, out_intensity, out_xyz, out_valid, label, instance, velocity,
 ):  # fmt: skip
-    """Sensor effects and outputs, as in simlidar.sensor.effects.apply_effects with the draws of
-    ``draws_from_bits(bits)``, for pixels [a, b) or, if ``pixels`` is not empty, for pixels[a:b].
+    """Sensor effects and outputs of pixels [a, b), as in simlidar.sensor.effects.apply_effects with
+    the draws of ``draws_from_bits(bits)``.
 
     Writes range, intensity, the point in the end frame (u * shift + range * R1^T d_w) and the
     valid mask; clears label, instance and velocity where nothing is returned. A pixel's result
-    depends on nothing but its own inputs, so pixels can be finished again after an actor has
-    replaced what they hit.
+    depends on nothing but its own inputs.
     """
     threshold4 = threshold**4
-    listed = pixels.size > 0
-    for k in range(a, b):
-        i = pixels[k] if listed else k
+    for i in range(a, b):
         d = float(dist[i])
         keep = math.isfinite(d)
         measured = d
@@ -297,6 +303,21 @@ def finish_pixels(
             for j in range(3):
                 out_xyz[i, j] = 0.0
                 velocity[i, j] = 0.0
+
+
+@njit(**_JIT)
+def finish_rows(
+    first, step, width, dist, reflect, cos_inc, bits, noise_std, use_noise, use_intensity, use_drop, use_cut,
+    attenuation, near_field, threshold, keep_scale, min_range, max_range, u, shift, r1, dirs_w,
+    out_range, out_intensity, out_xyz, out_valid, label, instance, velocity,
+):  # fmt: skip
+    """:func:`finish_pixels` for rows first, first + step, ... of a range image ``width`` wide."""
+    for row in range(first, dist.size // width, step):
+        finish_pixels(
+            row * width, (row + 1) * width, dist, reflect, cos_inc, bits, noise_std, use_noise, use_intensity,
+            use_drop, use_cut, attenuation, near_field, threshold, keep_scale, min_range, max_range, u, shift, r1,
+            dirs_w, out_range, out_intensity, out_xyz, out_valid, label, instance, velocity,
+        )  # fmt: skip
 
 
 @njit(**_JIT)

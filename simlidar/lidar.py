@@ -5,7 +5,14 @@ actor's pose are interpolated to that time (translation linear, rotation slerp, 
 poses given at the sweep's start and end). Rays hit the static world in its BVH (built once)
 and the actors by "instancing by ray transform": only the pixels inside an actor's angular
 window are transformed into that actor's frame, at their firing times, and cast against its
-asset; the nearest hit wins. No BVH is rebuilt per sweep.
+asset (also built once), cut at what they hit before; the nearest hit wins. No BVH is rebuilt
+per sweep.
+
+A sweep is two passes over the range image, each split by rows among the threads (row r goes to
+thread r mod T: sky rows are cheap and ground rows are not, so interleaving balances them):
+making the rays and casting them at the static world, while the actors' windows and the random
+draws are prepared; then the actors' casts and the effects. Each pass is one compiled call per
+thread that makes, casts (calling Embree directly) and writes every pixel it owns.
 
 All per-ray work happens in the sensor frame at the sweep's end ("end frame"), where
 coordinates are small; only the static cast needs world coordinates (minus the static BVH's
@@ -14,7 +21,6 @@ origin).
 
 from __future__ import annotations
 
-import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -24,7 +30,8 @@ from . import kernels
 from ._memory import keep_freed_memory
 from .geometry import invert, rotation_log
 from .mesh import LabelledMesh
-from .raycast import CHUNKS_PER_THREAD, InstanceCaster, RayCaster, _pool
+from . import embree
+from .raycast import RayCaster, _pool
 from .sensor.effects import NEAR_FIELD_RANGE, Effects, detection_threshold
 from .sensor.spec import LidarSpec
 from .sweep import Sweep, firing_fractions
@@ -109,22 +116,18 @@ class SpinningLidar:
         self.spec = spec
         self.static = RayCaster(static, threads=threads)
         self.threads = self.static.threads
-        self.instances = InstanceCaster([], threads=threads)
-        h, w = spec.shape
-        n = h * w
+        n = spec.rows * spec.columns
         self._dirs = np.ascontiguousarray(_beam_directions(spec), dtype=np.float32)  # (N, 3) sensor frame
         frac = firing_fractions(spec).reshape(-1)
         self._u = np.ascontiguousarray(frac - 1.0)  # (N,) firing time relative to the end, in rotations
         self._time_offset = ((frac - 1.0) * spec.period).reshape(spec.shape)  # seconds relative to the end
         self._time_offset.setflags(write=False)
         self._cast_range = np.float32(spec.max_range + 6.0 * spec.range_noise_std + 1.0)
-        bands = 1 if self.threads == 1 else self.threads * CHUNKS_PER_THREAD
-        bounds = np.linspace(0, h, min(bands, h) + 1).astype(int)
-        self._chunks = [(int(a) * w, int(b) * w) for a, b in itertools.pairwise(bounds) if b > a]
-        # Finishing costs the same for every pixel: one job per thread.
-        bounds = np.linspace(0, h * w, self.threads + 1).astype(int)
-        self._finish_chunks = [(int(a), int(b)) for a, b in itertools.pairwise(bounds) if b > a]
+        self._threshold = detection_threshold(spec)
         self._buf = _Buffers.allocate(n)
+        self._rayhits = [embree.new_rayhit() for _ in range(self.threads)]  # one per thread: Embree's scratch
+        self._assets: list[RayCaster] = []  # one BVH per asset, in its own frame
+        self._asset_scenes = np.zeros(0, np.uint64)
         self._asset_boxes = np.zeros((0, 2, 3))
         self._face_offset = np.zeros(0, np.int64)
         for asset in assets:
@@ -132,19 +135,27 @@ class SpinningLidar:
 
     @property
     def num_assets(self) -> int:
-        return len(self.instances.casters)
+        return len(self._assets)
+
+    @property
+    def assets(self) -> list[LabelledMesh]:
+        """The actor assets, in their own frames, by index."""
+        return [a.mesh for a in self._assets]
 
     def add_asset(self, mesh: LabelledMesh) -> int:
         """Register an actor asset (in its own frame); returns its index for :class:`ActorPoses`."""
-        index = self.instances.add(mesh)
-        meshes = self.instances.assets
+        if mesh.num_faces == 0:
+            raise ValueError(f"asset {self.num_assets} has no triangles")
+        self._assets.append(RayCaster(mesh, origin=np.zeros(3), threads=self.threads))
+        meshes = self.assets
+        self._asset_scenes = np.array([a.scene.handle for a in self._assets], np.uint64)
         self._asset_boxes = np.array([m.bounds() for m in meshes])
         sizes = np.array([m.num_faces for m in meshes])
         self._face_offset = np.cumsum(sizes) - sizes
         self._asset_semantic = np.concatenate([m.semantic for m in meshes])
         self._asset_reflect = np.concatenate([m.reflectivity for m in meshes])
-        self._asset_normals = np.concatenate([c.normals for c in self.instances.casters])
-        return index
+        self._asset_normals = np.concatenate([a.normals for a in self._assets])
+        return self.num_assets - 1
 
     # -- rays ------------------------------------------------------------------------------------------------
 
@@ -214,18 +225,20 @@ class SpinningLidar:
         track = self._track(s0, s1)
         far = self._cast_range if effects.range_cut else np.float32(1e30)
         out = _Outputs.allocate(n)
+        static = self.static
+        scene = static.scene.handle if static.scene is not None else 0
+        threads = self.threads
 
-        def static_job(a: int, b: int) -> None:
-            self._rays(buf, track, a, b)
-            buf.dist[a:b] = far
-            prim = self.static.cast_into(buf.origin_w[a:b], buf.dirs_w[a:b], buf.dist[a:b])
-            kernels.static_attributes(
-                prim, buf.dirs_w[a:b], self.static.mesh.semantic, self.static.mesh.reflectivity, self.static.normals,
-                out.label[a:b], buf.reflect[a:b], buf.cos_inc[a:b], out.instance[a:b], out.velocity[a:b], 0, b - a,
+        def static_job(first: int) -> None:
+            kernels.trace_static_rows(
+                embree.INTERSECT, scene, self._rayhits[first], first, threads, w, self._dirs, self._u, track.axis, track.angle,
+                track.r1, track.delta_w, track.offset, far, static.mesh.semantic, static.mesh.reflectivity,
+                static.normals, buf.dirs_w, buf.origin_w, buf.dist, out.label, buf.reflect, buf.cos_inc,
+                out.instance, out.velocity,
             )  # fmt: skip
 
-        pool = _pool(self.threads)
-        jobs = [pool.submit(static_job, a, b) for a, b in self._chunks]
+        pool = _pool(threads)
+        jobs = [pool.submit(static_job, first) for first in range(threads)]
         # Meanwhile: one random word per pixel for its noise and drop draws (whatever the scene), and
         # the actors' windows and motions.
         bits = rng.bit_generator.random_raw(n) if effects.noise or effects.drop else _NO_BITS
@@ -233,25 +246,25 @@ class SpinningLidar:
         for job in jobs:
             job.result()
 
-        threshold = detection_threshold(spec)
-
-        def finish(pixels: np.ndarray, a: int, b: int) -> None:
-            kernels.finish_pixels(
-                pixels, a, b, buf.dist, buf.reflect, buf.cos_inc, bits, spec.range_noise_std,
-                effects.noise, effects.intensity, effects.drop, effects.range_cut,
-                spec.attenuation, NEAR_FIELD_RANGE, threshold, 1.0 - spec.drop_probability,
-                spec.min_range, spec.max_range, self._u, track.shift, track.r1, buf.dirs_w,
+        def actor_and_finish_job(first: int) -> None:
+            if plan is not None:
+                kernels.trace_actor_rows(
+                    embree.INTERSECT, self._asset_scenes, self._rayhits[first], first, threads, w, plan.order, *plan.window, plan.near,
+                    plan.e, plan.b, plan.rt, plan.axis, plan.angle, plan.box_lo, plan.box_hi, self._u, buf.dirs_w,
+                    actors.asset, self._face_offset, self._asset_semantic, self._asset_reflect, self._asset_normals,
+                    actors.instance, plan.rot0, plan.rot1, plan.pos0, plan.pos1, spec.period,
+                    buf.dist, out.label, buf.reflect, buf.cos_inc, out.instance, out.velocity,
+                )  # fmt: skip
+            kernels.finish_rows(
+                first, threads, w, buf.dist, buf.reflect, buf.cos_inc, bits, spec.range_noise_std,
+                effects.noise, effects.intensity, effects.drop, effects.range_cut, spec.attenuation,
+                NEAR_FIELD_RANGE, self._threshold, 1.0 - spec.drop_probability, spec.min_range, spec.max_range,
+                self._u, track.shift, track.r1, buf.dirs_w,
                 out.range, out.intensity, out.xyz, out.valid, out.label, out.instance, out.velocity,
             )  # fmt: skip
 
-        # Every pixel is finished with what the static world gave it while the actors' rays are made;
-        # the pixels an actor then wins are finished again (a pixel's result depends on its inputs only).
-        jobs = [pool.submit(finish, _NO_PIXELS, a, b) for a, b in self._finish_chunks]
-        changed = self._cast_actors(plan, buf, out) if plan is not None else _NO_PIXELS
-        for job in jobs:
+        for job in [pool.submit(actor_and_finish_job, first) for first in range(threads)]:
             job.result()
-        if changed.size:
-            finish(changed, 0, changed.size)
         return Sweep(
             range=out.range.reshape(h, w),
             intensity=out.intensity.reshape(h, w),
@@ -297,17 +310,14 @@ class SpinningLidar:
             self.spec.elevation, self.spec.columns, float(self._cast_range), motion,
             r_first, nrow, j_first, ncol, near, reach,
         )  # fmt: skip
-        order = np.argsort(actors.asset, kind="stable")  # one Embree call per asset
-        order = order[reach[order] & (nrow[order] > 0) & (ncol[order] > 0)]
-        total = int((nrow * ncol)[order].sum())
-        if total == 0:
+        order = np.flatnonzero(reach & (nrow > 0) & (ncol > 0))
+        if order.size == 0:
             return None
         return _ActorPlan(
             actors=actors,
             order=order,
             window=(r_first, nrow, j_first, ncol),
             near=near,
-            total=total,
             e=np.einsum("aij,aj->ai", rt, track.shift - (t1 - t0)),
             b=np.einsum("aij,aj->ai", rt, t1),
             rt=np.ascontiguousarray(rt @ track.r1.T),  # world axes -> the actor's frame at the end
@@ -321,45 +331,15 @@ class SpinningLidar:
             pos1=t1,
         )
 
-    def _cast_actors(self, plan: _ActorPlan, buf: _Buffers, out: _Outputs) -> np.ndarray:
-        """Cast the rays of the actors' windows in their frames at their firing times; keep nearer hits.
-
-        Rays are cut at the static hit, so an actor only ever replaces what lies behind it.
-        Returns the pixels whose hit changed (some may repeat).
-        """
-        total = plan.total
-        pix = np.empty(total, np.int64)
-        who = np.empty(total, np.int64)
-        origin = np.empty((total, 3), np.float32)
-        direction = np.empty((total, 3), np.float32)
-        limit = np.empty(total, np.float32)
-        m = kernels.actor_rays(
-            plan.order, *plan.window, self.spec.columns, plan.near, plan.e, plan.b, plan.rt, plan.axis, plan.angle,
-            plan.box_lo, plan.box_hi, self._u, buf.dirs_w, buf.dist, pix, who, origin, direction, limit,
-        )  # fmt: skip
-        if m == 0:
-            return _NO_PIXELS
-        actors = plan.actors
-        t_hit, prim = self.instances.cast(actors.asset[who[:m]], origin[:m], direction[:m], limit[:m])
-        changed = np.empty(m, np.int64)
-        count = kernels.merge_actor_hits(
-            m, pix, who, origin, direction, t_hit, prim, actors.asset, self._face_offset,
-            self._asset_semantic, self._asset_reflect, self._asset_normals, actors.instance,
-            plan.rot0, plan.rot1, plan.pos0, plan.pos1, self.spec.period,
-            buf.dist, out.label, buf.reflect, buf.cos_inc, out.instance, out.velocity, changed,
-        )  # fmt: skip
-        return changed[:count]
-
 
 @dataclass(frozen=True, eq=False)
 class _ActorPlan:
     """What one sweep's actor casting needs, per actor (A,) in the end frame; see _plan_actors."""
 
     actors: ActorPoses
-    order: np.ndarray  # actors to visit, grouped by asset
+    order: np.ndarray  # the actors that can be seen, in the order their casts break ties
     window: tuple  # first row, row count, first column, column count
     near: np.ndarray  # nearest distance a ray can meet the actor at
-    total: int  # pixels in all windows
     e: np.ndarray  # ray origin in the actor's frame is Exp(-u w) (u e - b)
     b: np.ndarray
     rt: np.ndarray  # R1^T R_sensor^T: takes world-axis ray directions into the actor's end frame
@@ -388,7 +368,6 @@ class _Track:
 
 _WINDOW_SAMPLES = np.linspace(-1.0, 0.0, 5)  # times (rotations before the end) at which windows are bounded
 _NO_BITS = np.zeros(0, np.uint64)  # "no draws" for the kernels' typed signatures
-_NO_PIXELS = np.zeros(0, np.int64)  # "every pixel of the range" for finish_pixels
 
 
 @dataclass(frozen=True, eq=False)

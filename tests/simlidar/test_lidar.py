@@ -255,7 +255,7 @@ def test_every_actor_point_lies_on_its_actor():
         s = (sweep.time[mine] - (3.0 - period)) / period
         pose = interpolate(actors.pose_start[k], actors.pose_end[k], s)
         local = transform_points(invert(pose), world)
-        mesh = lidar.instances.assets[actors.asset[k]]
+        mesh = lidar.assets[actors.asset[k]]
         assert point_mesh_distance(local, mesh).max() < 1e-3
         want = Semantic.VEHICLE if actors.asset[k] == 0 else Semantic.PEDESTRIAN
         assert (sweep.label[mine] == want).all()
@@ -278,7 +278,7 @@ def test_engine_equals_brute_force_rebuild_per_firing_time(offsets):
     for s in np.unique(frac):
         pix = np.flatnonzero(frac == s)
         poses = interpolate(actors.pose_start, actors.pose_end, s)
-        meshes = [lidar.instances.assets[a].transformed(p) for a, p in zip(actors.asset, poses, strict=True)]
+        meshes = [lidar.assets[a].transformed(p) for a, p in zip(actors.asset, poses, strict=True)]
         owner = np.concatenate(
             [np.zeros(static.num_faces, np.int32)]
             + [np.full(m.num_faces, i) for m, i in zip(meshes, actors.instance, strict=True)]
@@ -297,7 +297,7 @@ def test_engine_equals_brute_force_rebuild_per_firing_time(offsets):
 
 def test_same_seed_same_bytes_whatever_the_threads():
     lidar, actors, s0, s1 = busy_scene()
-    one = SpinningLidar(lidar.spec, lidar.static.mesh, lidar.instances.assets, threads=1)
+    one = SpinningLidar(lidar.spec, lidar.static.mesh, lidar.assets, threads=1)
     a = lidar.sweep(s0, s1, 3.0, actors, rng=7).arrays()
     b = lidar.sweep(s0, s1, 3.0, actors, rng=7).arrays()
     c = one.sweep(s0, s1, 3.0, actors, rng=7).arrays()

@@ -136,7 +136,7 @@ def _finish(lidar, effects, dist, refl, cos, bits):
     xyz, vel = np.zeros((n, 3), np.float32), np.zeros((n, 3), np.float32)
     label, inst = np.zeros(n, np.uint8), np.zeros(n, np.int32)
     kernels.finish_pixels(
-        np.zeros(0, np.int64), 0, n, dist, refl, cos, bits, s.range_noise_std, effects.noise, effects.intensity,
+        0, n, dist, refl, cos, bits, s.range_noise_std, effects.noise, effects.intensity,
         effects.drop, effects.range_cut, s.attenuation, NEAR_FIELD_RANGE, detection_threshold(s),
         1.0 - s.drop_probability, s.min_range, s.max_range, np.zeros(n), np.zeros(3), np.eye(3),
         np.zeros((n, 3), np.float32), out["range"], out["intensity"], xyz, out["valid"], label, inst, vel,
