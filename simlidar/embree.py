@@ -129,7 +129,7 @@ class TriangleScene:
         vertices = np.ascontiguousarray(vertices, dtype=np.float32)
         faces = np.asarray(faces)
         if vertices.ndim != 2 or vertices.shape[1] != 3 or faces.ndim != 2 or faces.shape[1] != 3:
-            raise ValueError(f"TriangleScene wants (V, 3) vertices and (F, 3) faces, got {vertices.shape}, {faces.shape}")
+            raise ValueError(f"TriangleScene wants (V, 3) vertices, (F, 3) faces; got {vertices.shape}, {faces.shape}")
         if len(faces) == 0:
             raise ValueError("TriangleScene needs at least one triangle")
         if faces.min() < 0 or faces.max() >= len(vertices):

@@ -112,9 +112,7 @@ def trace_static_rows(
             dist[i] = t
             label[i] = semantic[f]
             reflect[i] = reflectivity[f]
-            cos_inc[i] = abs(
-                normals[f, 0] * dirs_w[i, 0] + normals[f, 1] * dirs_w[i, 1] + normals[f, 2] * dirs_w[i, 2]
-            )
+            cos_inc[i] = abs(normals[f, 0] * dirs_w[i, 0] + normals[f, 1] * dirs_w[i, 1] + normals[f, 2] * dirs_w[i, 2])
 
 
 @njit(**_JIT)

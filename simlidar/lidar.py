@@ -26,11 +26,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import kernels
+from . import embree, kernels
 from ._memory import keep_freed_memory
 from .geometry import invert, rotation_log
 from .mesh import LabelledMesh
-from . import embree
 from .raycast import RayCaster, _pool
 from .sensor.effects import NEAR_FIELD_RANGE, Effects, detection_threshold
 from .sensor.spec import LidarSpec
@@ -231,8 +230,8 @@ class SpinningLidar:
 
         def static_job(first: int) -> None:
             kernels.trace_static_rows(
-                embree.INTERSECT, scene, self._rayhits[first], first, threads, w, self._dirs, self._u, track.axis, track.angle,
-                track.r1, track.delta_w, track.offset, far, static.mesh.semantic, static.mesh.reflectivity,
+                embree.INTERSECT, scene, self._rayhits[first], first, threads, w, self._dirs, self._u, track.axis,
+                track.angle, track.r1, track.delta_w, track.offset, far, static.mesh.semantic, static.mesh.reflectivity,
                 static.normals, buf.dirs_w, buf.origin_w, buf.dist, out.label, buf.reflect, buf.cos_inc,
                 out.instance, out.velocity,
             )  # fmt: skip
@@ -249,7 +248,8 @@ class SpinningLidar:
         def actor_and_finish_job(first: int) -> None:
             if plan is not None:
                 kernels.trace_actor_rows(
-                    embree.INTERSECT, self._asset_scenes, self._rayhits[first], first, threads, w, plan.order, *plan.window, plan.near,
+                    embree.INTERSECT, self._asset_scenes, self._rayhits[first], first, threads, w, plan.order,
+                    *plan.window, plan.near,
                     plan.e, plan.b, plan.rt, plan.axis, plan.angle, plan.box_lo, plan.box_hi, self._u, buf.dirs_w,
                     actors.asset, self._face_offset, self._asset_semantic, self._asset_reflect, self._asset_normals,
                     actors.instance, plan.rot0, plan.rot1, plan.pos0, plan.pos1, spec.period,
