@@ -214,14 +214,17 @@ def intersect(fn, scene, address, ox, oy, oz, dx, dy, dz, far):
 
 
 @njit(**_JIT)
-def cast_rays(fn, scene, rayhit, origins, directions, dist, prim, a, b):
-    """Cast rays [a, b): ``dist`` holds each ray's limit on entry and its hit distance (``inf`` for a
-    miss) on return; ``prim`` gets the face index (-1 for a miss). ``rayhit``: :func:`new_rayhit`."""
+def cast_rays(fn, scene, rayhit, origins, directions, dist, prim, first, step, block):
+    """Cast the rays of blocks first, first + step, ... (``block`` rays each): ``dist`` holds each
+    ray's limit on entry and its hit distance (``inf`` for a miss) on return; ``prim`` gets the
+    face index (-1 for a miss). ``rayhit``: the calling thread's :func:`new_rayhit`."""
     address = rayhit.ctypes.data
-    for i in range(a, b):
-        t, f = intersect(
-            fn, scene, address, origins[i, 0], origins[i, 1], origins[i, 2],
-            directions[i, 0], directions[i, 1], directions[i, 2], dist[i],
-        )  # fmt: skip
-        dist[i] = t if f >= 0 else np.inf
-        prim[i] = f
+    n = dist.size
+    for start in range(first * block, n, step * block):
+        for i in range(start, min(start + block, n)):
+            t, f = intersect(
+                fn, scene, address, origins[i, 0], origins[i, 1], origins[i, 2],
+                directions[i, 0], directions[i, 1], directions[i, 2], dist[i],
+            )  # fmt: skip
+            dist[i] = t if f >= 0 else np.inf
+            prim[i] = f

@@ -339,15 +339,19 @@ def actor_windows(
     sensor_rot = np.empty((n_smp, 3, 3))
     sensor_pos = np.empty((n_smp, 3))
     for s in range(n_smp):
-        sensor_rot[s] = _rotation(sensor_axis, samples[s] * sensor_angle)
+        _rotation(sensor_rot[s], sensor_axis[0], sensor_axis[1], sensor_axis[2], samples[s] * sensor_angle)
         for j in range(3):
             sensor_pos[s, j] = samples[s] * shift[j]
     rot = np.empty((n_smp, 3, 3))
     pos = np.empty((n_smp, 3))
     col_width = 2.0 * math.pi / width
     corner = np.empty((8, 3))
+    turn = np.empty((3, 3))
+    centre = np.empty(3)
+    local = np.empty(3)
+    world = np.empty(3)
+    ctr = np.empty(3)
     for k in range(n_act):
-        centre = np.empty(3)
         radius = 0.0
         for j in range(3):
             centre[j] = 0.5 * (box_lo[k, j] + box_hi[k, j])
@@ -360,24 +364,20 @@ def actor_windows(
         step = 0.0
         ref_az = prev_az = prev_el = 0.0
         for s in range(n_smp):
-            turn = _rotation(axis[k], samples[s] * angle[k])
+            _rotation(turn, axis[k, 0], axis[k, 1], axis[k, 2], samples[s] * angle[k])
             for i in range(3):
                 pos[s, i] = pos1[k, i] + samples[s] * (pos1[k, i] - pos0[k, i])
                 for j in range(3):
                     rot[s, i, j] = rot1[k, i, 0] * turn[0, j] + rot1[k, i, 1] * turn[1, j] + rot1[k, i, 2] * turn[2, j]
         for s in range(n_smp):
             # corners and centre seen from the sensor at this sample time
-            ctr = np.empty(3)
             for i in range(9):
                 if i < 8:
-                    local = (
-                        box_hi[k, 0] if i & 4 else box_lo[k, 0],
-                        box_hi[k, 1] if i & 2 else box_lo[k, 1],
-                        box_hi[k, 2] if i & 1 else box_lo[k, 2],
-                    )
+                    local[0] = box_hi[k, 0] if i & 4 else box_lo[k, 0]
+                    local[1] = box_hi[k, 1] if i & 2 else box_lo[k, 1]
+                    local[2] = box_hi[k, 2] if i & 1 else box_lo[k, 2]
                 else:
-                    local = (centre[0], centre[1], centre[2])
-                world = np.empty(3)
+                    local[:] = centre
                 for j in range(3):
                     world[j] = (
                         rot[s, j, 0] * local[0] + rot[s, j, 1] * local[1] + rot[s, j, 2] * local[2]
@@ -448,16 +448,13 @@ def actor_windows(
 
 
 @njit(**_JIT)
-def _rotation(axis, angle):
-    """Rodrigues: the 3 x 3 rotation by ``angle`` about the unit ``axis``."""
+def _rotation(out, x, y, z, angle):
+    """Rodrigues: write the 3 x 3 rotation by ``angle`` about the unit axis (x, y, z) into ``out``."""
     c, s = _cos_sin(angle)
-    x, y, z = axis[0], axis[1], axis[2]
     t = 1.0 - c
-    out = np.empty((3, 3))
     out[0, 0], out[0, 1], out[0, 2] = c + x * x * t, x * y * t - z * s, x * z * t + y * s
     out[1, 0], out[1, 1], out[1, 2] = y * x * t + z * s, c + y * y * t, y * z * t - x * s
     out[2, 0], out[2, 1], out[2, 2] = z * x * t - y * s, z * y * t + x * s, c + z * z * t
-    return out
 
 
 @njit(**_JIT)

@@ -21,6 +21,7 @@ origin).
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -228,31 +229,32 @@ class SpinningLidar:
         scene = static.scene.handle if static.scene is not None else 0
         threads = self.threads
 
-        def static_job(first: int) -> None:
+        # One job per thread, over rows first, first + threads, ...: rays and the static cast, then (once
+        # the actors' windows and the random draws are ready) the actors' casts and the effects. A job's
+        # second part needs only its own rows' static hits, so jobs never wait for each other.
+        started = [threading.Event() for _ in range(threads)]
+        prepared = threading.Event()
+        ready: dict = {}
+
+        def job(first: int) -> None:
+            rayhit = self._rayhits[first]
+            started[first].set()
             kernels.trace_static_rows(
-                embree.INTERSECT, scene, self._rayhits[first], first, threads, w, self._dirs, self._u, track.axis,
+                embree.INTERSECT, scene, rayhit, first, threads, w, self._dirs, self._u, track.axis,
                 track.angle, track.r1, track.delta_w, track.offset, far, static.mesh.semantic, static.mesh.reflectivity,
                 static.normals, buf.dirs_w, buf.origin_w, buf.dist, out.label, buf.reflect, buf.cos_inc,
                 out.instance, out.velocity,
             )  # fmt: skip
-
-        pool = _pool(threads)
-        jobs = [pool.submit(static_job, first) for first in range(threads)]
-        # Meanwhile: one random word per pixel for its noise and drop draws (whatever the scene), and
-        # the actors' windows and motions.
-        bits = rng.bit_generator.random_raw(n) if effects.noise or effects.drop else _NO_BITS
-        plan = self._plan_actors(actors, s1, track) if len(actors) else None
-        for job in jobs:
-            job.result()
-
-        def actor_and_finish_job(first: int) -> None:
+            prepared.wait()
+            if not ready:  # preparing failed: the sweep raises
+                return
+            plan, bits = ready["plan"], ready["bits"]
             if plan is not None:
                 kernels.trace_actor_rows(
-                    embree.INTERSECT, self._asset_scenes, self._rayhits[first], first, threads, w, plan.order,
-                    *plan.window, plan.near,
-                    plan.e, plan.b, plan.rt, plan.axis, plan.angle, plan.box_lo, plan.box_hi, self._u, buf.dirs_w,
-                    actors.asset, self._face_offset, self._asset_semantic, self._asset_reflect, self._asset_normals,
-                    actors.instance, plan.rot0, plan.rot1, plan.pos0, plan.pos1, spec.period,
+                    embree.INTERSECT, self._asset_scenes, rayhit, first, threads, w, plan.order, *plan.window,
+                    plan.near, plan.e, plan.b, plan.rt, plan.axis, plan.angle, plan.box_lo, plan.box_hi, self._u,
+                    buf.dirs_w, actors.asset, self._face_offset, self._asset_semantic, self._asset_reflect,
+                    self._asset_normals, actors.instance, plan.rot0, plan.rot1, plan.pos0, plan.pos1, spec.period,
                     buf.dist, out.label, buf.reflect, buf.cos_inc, out.instance, out.velocity,
                 )  # fmt: skip
             kernels.finish_rows(
@@ -263,8 +265,24 @@ class SpinningLidar:
                 out.range, out.intensity, out.xyz, out.valid, out.label, out.instance, out.velocity,
             )  # fmt: skip
 
-        for job in [pool.submit(actor_and_finish_job, first) for first in range(threads)]:
-            job.result()
+        pool = _pool(threads)
+        jobs = [pool.submit(job, first) for first in range(threads)]
+        # Let every job through its kernel's start (which holds the GIL) before this thread takes the
+        # GIL for its own part; else the jobs could wait for it for a whole switch interval.
+        for event in started:
+            event.wait()
+        try:
+            # One random word per pixel for its noise and drop draws (whatever the scene), and the
+            # actors' windows and motions: all that needs no static hit.
+            ready["bits"] = rng.bit_generator.random_raw(n) if effects.noise or effects.drop else _NO_BITS
+            ready["plan"] = self._plan_actors(actors, s1, track) if len(actors) else None
+        except BaseException:
+            ready.clear()
+            raise
+        finally:
+            prepared.set()
+            for future in jobs:
+                future.result()
         return Sweep(
             range=out.range.reshape(h, w),
             intensity=out.intensity.reshape(h, w),

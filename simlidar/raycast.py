@@ -3,13 +3,12 @@
 The engine keeps one BVH per mesh, each built once: the static world (in coordinates relative
 to its own middle) and each actor asset (in its own frame), cast with rays transformed into each
 actor's frame ("instancing by ray transform", DESIGN.md). The casts run in compiled loops that
-call Embree directly (``simlidar.embree``) and release the GIL, so a ray batch split into chunks
-runs on several threads.
+call Embree directly (``simlidar.embree``) and release the GIL, so a ray batch runs on several
+threads, one job each.
 """
 
 from __future__ import annotations
 
-import itertools
 import os
 from concurrent.futures import ThreadPoolExecutor
 
@@ -47,23 +46,9 @@ def _unit_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     return (n / np.where(length > 0, length, 1.0)).astype(np.float32)
 
 
-CHUNKS_PER_THREAD = 8  # rays differ in cost (sky is cheap, ground is not): small jobs balance threads
-
-
-def _chunks(n: int, threads: int, minimum: int = 4096) -> list[tuple[int, int]]:
-    """Contiguous ranges splitting n items into jobs for ``threads`` workers."""
-    parts = 1 if threads == 1 else threads * CHUNKS_PER_THREAD
-    bounds = np.linspace(0, n, max(1, min(parts, n // minimum)) + 1).astype(int)
-    return list(itertools.pairwise(bounds))
-
-
-def _run_all(jobs: list, threads: int) -> None:
-    if len(jobs) == 1 or threads == 1:
-        for job in jobs:
-            job()
-        return
-    for f in [_pool(threads).submit(job) for job in jobs]:
-        f.result()
+# Threads cast interleaved blocks of rays: neighbouring rays cost alike (sky is cheap, ground is not),
+# so interleaving balances the threads with one job each.
+_BLOCK = 1024
 
 
 class RayCaster:
@@ -83,20 +68,6 @@ class RayCaster:
         self.normals = _unit_normals(mesh.vertices, mesh.faces) if mesh.num_faces else np.zeros((0, 3), np.float32)
         self.scene = embree.TriangleScene(mesh.vertices - self.origin, mesh.faces) if mesh.num_faces else None
 
-    def _run(self, origins, directions, far, prim, a: int, b: int) -> None:
-        embree.cast_rays(embree.INTERSECT, self.scene.handle, embree.new_rayhit(), origins, directions, far, prim, a, b)
-
-    def jobs(self, origins, directions, far, prim, a: int = 0, b: int | None = None) -> list:
-        """Casting work for rays [a, b) as thread jobs, filling ``far`` (limits in, distances or ``inf``
-        out, as :meth:`cast_into`) and ``prim`` in place."""
-        b = len(origins) if b is None else b
-        if self.scene is None:
-            return []
-        return [
-            lambda lo=a + lo, hi=a + hi: self._run(origins, directions, far, prim, lo, hi)
-            for lo, hi in _chunks(b - a, self.threads)
-        ]
-
     def cast_into(self, origins: np.ndarray, directions: np.ndarray, dist: np.ndarray) -> np.ndarray:
         """Cast on the calling thread: ``dist`` (N,) float32 holds each ray's limit on entry and its
         hit distance (``inf`` for a miss) on return; returns the face index (N,) int32, -1 on a miss.
@@ -106,7 +77,8 @@ class RayCaster:
         if self.scene is None:
             dist[:] = MISS
         else:
-            self._run(origins, directions, dist, prim, 0, len(origins))
+            rayhit = embree.new_rayhit()
+            embree.cast_rays(embree.INTERSECT, self.scene.handle, rayhit, origins, directions, dist, prim, 0, 1, _BLOCK)
         return prim
 
     def cast(
@@ -126,5 +98,17 @@ class RayCaster:
             return far, prim
         origins = np.ascontiguousarray(origins, dtype=np.float32)
         directions = np.ascontiguousarray(directions, dtype=np.float32)
-        _run_all(self.jobs(origins, directions, far, prim), self.threads)
+        threads = min(self.threads, max(1, n // _BLOCK))
+
+        def job(first: int) -> None:
+            embree.cast_rays(
+                embree.INTERSECT, self.scene.handle, embree.new_rayhit(), origins, directions, far, prim,
+                first, threads, _BLOCK,
+            )  # fmt: skip
+
+        if threads == 1:
+            job(0)
+        else:
+            for future in [_pool(threads).submit(job, first) for first in range(threads)]:
+                future.result()
         return far, prim
