@@ -229,6 +229,20 @@ _D0, _D1, _D2, _D3 = (7.784695709041462e-03, 3.224671290700398e-01, 2.4451341371
 _TWO_M32 = 2.0**-32
 
 
+_GOLDEN = np.uint64(0x9E3779B97F4A7C15)
+_MIX1 = np.uint64(0xBF58476D1CE4E5B9)
+_MIX2 = np.uint64(0x94D049BB133111EB)
+
+
+@njit(**_INLINE)
+def _pixel_word(key, i):
+    """Pixel i's random word: SplitMix64 output number i + 1 from ``key`` (sensor.effects.pixel_words)."""
+    z = key + np.uint64(i + 1) * _GOLDEN
+    z = (z ^ (z >> np.uint64(30))) * _MIX1
+    z = (z ^ (z >> np.uint64(27))) * _MIX2
+    return z ^ (z >> np.uint64(31))
+
+
 @njit(**_JIT)
 def _uniform(word):
     """The uniform [0, 1) draw of a pixel's random word (its low 32 bits), as sensor.effects.draws_from_bits.
@@ -255,12 +269,12 @@ def _normal(word):
 
 @njit(**_JIT)
 def finish_pixels(
-    a, b, dist, reflect, cos_inc, bits, noise_std, use_noise, use_intensity, use_drop, use_cut,
+    a, b, dist, reflect, cos_inc, key, noise_std, use_noise, use_intensity, use_drop, use_cut,
     attenuation, near_field, threshold, keep_scale, min_range, max_range, u, shift, r1, dirs_w,
     out_range, out_intensity, out_xyz, out_valid, label, instance, velocity,
 ):  # fmt: skip
     """Sensor effects and outputs of pixels [a, b), as in simlidar.sensor.effects.apply_effects with
-    the draws of ``draws_from_bits(bits)``.
+    the draws of ``draws_from_bits(pixel_words(key, N))``.
 
     Writes range, intensity, the point in the end frame (u * shift + range * R1^T d_w) and the
     valid mask; clears label, instance and velocity where nothing is returned. A pixel's result
@@ -277,13 +291,14 @@ def finish_pixels(
             physical = float(reflect[i]) * float(cos_inc[i]) * falloff * falloff
             if attenuation > 0.0:
                 physical *= _exp_neg(2.0 * attenuation * d)
+            word = _pixel_word(key, i)
             if use_noise:
-                measured = d + _normal(bits[i]) * noise_std
+                measured = d + _normal(word) * noise_std
             keep = measured > 0.0
             if keep and use_drop:
                 # detection probability 1 / (1 + (I_min / I)^4) (sensor.effects), as I^4 / (I^4 + I_min^4)
                 i2 = physical * physical
-                keep = _uniform(bits[i]) * (i2 * i2 + threshold4) < keep_scale * (i2 * i2)
+                keep = _uniform(word) * (i2 * i2 + threshold4) < keep_scale * (i2 * i2)
             if keep and use_cut:
                 keep = min_range <= measured <= max_range
         out_valid[i] = keep
@@ -305,14 +320,14 @@ def finish_pixels(
 
 @njit(**_JIT)
 def finish_rows(
-    first, step, width, dist, reflect, cos_inc, bits, noise_std, use_noise, use_intensity, use_drop, use_cut,
+    first, step, width, dist, reflect, cos_inc, key, noise_std, use_noise, use_intensity, use_drop, use_cut,
     attenuation, near_field, threshold, keep_scale, min_range, max_range, u, shift, r1, dirs_w,
     out_range, out_intensity, out_xyz, out_valid, label, instance, velocity,
 ):  # fmt: skip
     """:func:`finish_pixels` for rows first, first + step, ... of a range image ``width`` wide."""
     for row in range(first, dist.size // width, step):
         finish_pixels(
-            row * width, (row + 1) * width, dist, reflect, cos_inc, bits, noise_std, use_noise, use_intensity,
+            row * width, (row + 1) * width, dist, reflect, cos_inc, key, noise_std, use_noise, use_intensity,
             use_drop, use_cut, attenuation, near_field, threshold, keep_scale, min_range, max_range, u, shift, r1,
             dirs_w, out_range, out_intensity, out_xyz, out_valid, label, instance, velocity,
         )  # fmt: skip

@@ -228,6 +228,7 @@ class SpinningLidar:
         static = self.static
         scene = static.scene.handle if static.scene is not None else 0
         threads = self.threads
+        key = np.uint64(rng.bit_generator.random_raw())  # the pixels' random words (sensor.effects.pixel_words)
 
         # One job per thread, over rows first, first + threads, ...: rays and the static cast, then (once
         # the actors' windows and the random draws are ready) the actors' casts and the effects. A job's
@@ -248,7 +249,7 @@ class SpinningLidar:
             prepared.wait()
             if not ready:  # preparing failed: the sweep raises
                 return
-            plan, bits = ready["plan"], ready["bits"]
+            plan = ready["plan"]
             if plan is not None:
                 kernels.trace_actor_rows(
                     embree.INTERSECT, self._asset_scenes, rayhit, first, threads, w, plan.order, *plan.window,
@@ -258,7 +259,7 @@ class SpinningLidar:
                     buf.dist, out.label, buf.reflect, buf.cos_inc, out.instance, out.velocity,
                 )  # fmt: skip
             kernels.finish_rows(
-                first, threads, w, buf.dist, buf.reflect, buf.cos_inc, bits, spec.range_noise_std,
+                first, threads, w, buf.dist, buf.reflect, buf.cos_inc, key, spec.range_noise_std,
                 effects.noise, effects.intensity, effects.drop, effects.range_cut, spec.attenuation,
                 NEAR_FIELD_RANGE, self._threshold, 1.0 - spec.drop_probability, spec.min_range, spec.max_range,
                 self._u, track.shift, track.r1, buf.dirs_w,
@@ -272,9 +273,7 @@ class SpinningLidar:
         for event in started:
             event.wait()
         try:
-            # One random word per pixel for its noise and drop draws (whatever the scene), and the
-            # actors' windows and motions: all that needs no static hit.
-            ready["bits"] = rng.bit_generator.random_raw(n) if effects.noise or effects.drop else _NO_BITS
+            # The actors' windows and motions: all that needs no static hit.
             ready["plan"] = self._plan_actors(actors, s1, track) if len(actors) else None
         except BaseException:
             ready.clear()
@@ -385,7 +384,6 @@ class _Track:
 
 
 _WINDOW_SAMPLES = np.linspace(-1.0, 0.0, 5)  # times (rotations before the end) at which windows are bounded
-_NO_BITS = np.zeros(0, np.uint64)  # "no draws" for the kernels' typed signatures
 
 
 @dataclass(frozen=True, eq=False)

@@ -38,6 +38,7 @@ __all__ = [
     "detection_threshold",
     "draws_from_bits",
     "normal_quantile",
+    "pixel_words",
     "return_intensity",
 ]
 
@@ -56,12 +57,31 @@ _ACKLAM_D = (7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e00,
 _ACKLAM_LOW = 0.02425
 
 
+_GOLDEN = np.uint64(0x9E3779B97F4A7C15)
+_MIX1 = np.uint64(0xBF58476D1CE4E5B9)
+_MIX2 = np.uint64(0x94D049BB133111EB)
+
+
+def pixel_words(key: int, n: int) -> np.ndarray:
+    """Pixel i's random 64-bit word for a sweep seeded with ``key``: SplitMix64 output number i + 1.
+
+    A counter-based stream: each pixel's word is a function of (key, i) alone, so the sweep's
+    threads draw their own pixels' words in place, in any order, and a pixel's result never
+    depends on how the image was split. The sweep takes ``key`` from its Generator (one word).
+    """
+    with np.errstate(over="ignore"):
+        z = np.uint64(key) + (np.arange(1, n + 1, dtype=np.uint64) * _GOLDEN)
+        z = (z ^ (z >> np.uint64(30))) * _MIX1
+        z = (z ^ (z >> np.uint64(27))) * _MIX2
+    return z ^ (z >> np.uint64(31))
+
+
 def draws_from_bits(bits: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """A standard normal and a uniform [0, 1) draw per pixel from one random 64-bit word each.
 
     The high 32 bits give p in (0, 1), turned into the normal by the normal quantile; the low
-    32 bits give the uniform. One cheap ``random_raw`` call per sweep feeds both effects; the
-    sweep kernel does exactly this per pixel (the two are held equal by the tests).
+    32 bits give the uniform. The sweep kernel does exactly this per pixel with the words of
+    :func:`pixel_words` (the two are held equal by the tests).
     """
     bits = np.asarray(bits, dtype=np.uint64)
     p = ((bits >> np.uint64(32)).astype(np.float64) + 0.5) / 2.0**32

@@ -7,7 +7,7 @@ from simlidar.geometry import pose_from_xyz_yaw
 from simlidar.lidar import SpinningLidar
 from simlidar.scenes import quad
 from simlidar.sensor import Effects, LidarSpec, detection_probability, detection_threshold, return_intensity
-from simlidar.sensor.effects import apply_effects, draws_from_bits, normal_quantile
+from simlidar.sensor.effects import apply_effects, draws_from_bits, normal_quantile, pixel_words
 
 
 def spec(**kw):
@@ -110,22 +110,22 @@ def test_kernel_effects_match_the_numpy_reference():
     dist[rng.random(n) < 0.1] = np.inf
     refl = rng.uniform(0, 1, n).astype(np.float32)
     cos = rng.uniform(0, 1, n).astype(np.float32)
-    bits = rng.bit_generator.random_raw(n)
-    normal, uniform = draws_from_bits(bits)
+    key = 0x0123456789ABCDEF
+    normal, uniform = draws_from_bits(pixel_words(key, n))
     for effects in (Effects(), Effects.ideal(), Effects(noise=False), Effects(drop=False), Effects(intensity=False)):
         ref_m, ref_i, ref_k = apply_effects(s, effects, dist, refl, cos, normal.astype(np.float32), uniform)
         lidar = SpinningLidar(
             s.with_overrides(elevation=[0.0], azimuth_offset=None, columns=n),
             quad([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]),
         )
-        got = _finish(lidar, effects, dist, refl, cos, bits)
+        got = _finish(lidar, effects, dist, refl, cos, key)
         assert (got["valid"] != ref_k).sum() <= 2  # float32 vs float64 at the drop threshold
         both = got["valid"] & ref_k
         np.testing.assert_allclose(got["range"][both], ref_m[both], rtol=1e-6)
         np.testing.assert_allclose(got["intensity"][both], ref_i[both], rtol=1e-5)
 
 
-def _finish(lidar, effects, dist, refl, cos, bits):
+def _finish(lidar, effects, dist, refl, cos, key):
     from simlidar import kernels
     from simlidar.sensor.effects import NEAR_FIELD_RANGE
 
@@ -136,7 +136,7 @@ def _finish(lidar, effects, dist, refl, cos, bits):
     xyz, vel = np.zeros((n, 3), np.float32), np.zeros((n, 3), np.float32)
     label, inst = np.zeros(n, np.uint8), np.zeros(n, np.int32)
     kernels.finish_pixels(
-        0, n, dist, refl, cos, bits, s.range_noise_std, effects.noise, effects.intensity,
+        0, n, dist, refl, cos, np.uint64(key), s.range_noise_std, effects.noise, effects.intensity,
         effects.drop, effects.range_cut, s.attenuation, NEAR_FIELD_RANGE, detection_threshold(s),
         1.0 - s.drop_probability, s.min_range, s.max_range, np.zeros(n), np.zeros(3), np.eye(3),
         np.zeros((n, 3), np.float32), out["range"], out["intensity"], xyz, out["valid"], label, inst, vel,
@@ -154,7 +154,18 @@ def test_normal_quantile_inverts_the_normal_cdf():
     # One Newton step on the exact CDF gives the true quantile to far better than the claim.
     exact = x - (cdf - p) / (np.exp(-0.5 * x * x) / sqrt(2 * np.pi))
     np.testing.assert_allclose(x, exact, rtol=1.2e-9, atol=1e-12)
-    normal, uniform = draws_from_bits(np.random.default_rng(1).bit_generator.random_raw(200000))
+    normal, uniform = draws_from_bits(pixel_words(12345, 200000))
     assert abs(normal.mean()) < 0.01 and normal.std() == pytest.approx(1.0, abs=0.01)
     assert 0 <= uniform.min() and uniform.max() < 1 and uniform.mean() == pytest.approx(0.5, abs=0.005)
     assert abs(np.corrcoef(normal, uniform)[0, 1]) < 0.01
+
+
+def test_pixel_words_are_splitmix64():
+    # SplitMix64's first outputs from seed 0 (Steele, Lea & Flood's reference values).
+    assert pixel_words(0, 3).tolist() == [0xE220A8397B1DCDAF, 0x6E789E6AA1B965F4, 0x06C45D188009454F]
+    words = pixel_words(2**64 - 1, 100000)  # the counter wraps without error
+    assert len(np.unique(words)) == len(words)
+    # neighbouring pixels' draws are uncorrelated
+    normal, uniform = draws_from_bits(words)
+    assert abs(np.corrcoef(normal[:-1], normal[1:])[0, 1]) < 0.02
+    assert abs(np.corrcoef(uniform[:-1], uniform[1:])[0, 1]) < 0.02
