@@ -17,12 +17,17 @@ from __future__ import annotations
 import ctypes
 import ctypes.util
 import threading
+import warnings
 from pathlib import Path
 
 import numba.experimental.function_type  # noqa: F401  (registers first-class function objects with numba)
 import numpy as np
 from numba import carray, njit, types
+from numba.core.errors import NumbaExperimentalFeatureWarning
 from numba.extending import intrinsic
+
+# Kernels take Embree's function pointer as a first-class function argument, on purpose (see above).
+warnings.filterwarnings("ignore", "First-class function type", NumbaExperimentalFeatureWarning)
 
 __all__ = ["INTERSECT", "TriangleScene", "cast_rays", "intersect", "new_rayhit"]
 

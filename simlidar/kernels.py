@@ -18,10 +18,10 @@ import math
 import numpy as np
 from numba import njit
 
-from . import embree
+from . import _atomics, embree
 
 __all__ = [
-    "actor_windows", "finish_pixels", "finish_rows", "sensor_rays", "trace_actor_rows", "trace_static_rows",
+    "actor_windows", "finish_pixels", "finish_rows", "sensor_rays", "trace_static_rows",
 ]  # fmt: skip
 
 _JIT = {"nogil": True, "cache": True, "error_model": "numpy"}
@@ -82,19 +82,24 @@ def sensor_rays(dirs, u, axis, angle, r1, delta_w, offset, dirs_w, origin_w, a, 
 
 @njit(**_JIT)
 def trace_static_rows(
-    isect, scene, rayhit, first, step, width, dirs, u, axis, angle, r1, delta_w, offset, far, semantic,
+    isect, scene, rayhit, counters, done, width, dirs, u, axis, angle, r1, delta_w, offset, far, semantic,
     reflectivity, normals, dirs_w, origin_w, dist, label, reflect, cos_inc, instance, velocity,
 ):  # fmt: skip
-    """Rays of rows first, first + step, ... (as :func:`sensor_rays`), cast against the static world.
+    """The first pass over a sweep's rows: their rays (as :func:`sensor_rays`) cast at the static world.
 
-    ``isect`` is ``embree.INTERSECT``, ``scene`` the static BVH (0: an empty world) and ``rayhit``
-    the thread's ``embree.new_rayhit()``; rays go at most ``far``. Per pixel: the hit distance
-    (``inf`` for none), the class, reflectivity and |cos incidence| of the face hit (0 on a miss);
-    instance and velocity start at 0 (the static world's) for the actors to overwrite.
+    Rows are taken one at a time from ``counters[0]`` (shared by the threads running this) and
+    published in ``done`` once written. ``isect`` is ``embree.INTERSECT``, ``scene`` the static
+    BVH (0: an empty world) and ``rayhit`` the thread's ``embree.new_rayhit()``; rays go at most
+    ``far``. Per pixel: the hit distance (``inf`` for none), the class, reflectivity and |cos
+    incidence| of the face hit (0 on a miss); instance and velocity start at 0 (the static
+    world's) for the actors to overwrite.
     """
     address = rayhit.ctypes.data
     rows = dist.size // width
-    for row in range(first, rows, step):
+    while True:
+        row = _atomics.claim(counters, 0)
+        if row >= rows:
+            break
         sensor_rays(dirs, u, axis, angle, r1, delta_w, offset, dirs_w, origin_w, row * width, (row + 1) * width)
         for i in range(row * width, (row + 1) * width):
             instance[i] = 0
@@ -113,87 +118,67 @@ def trace_static_rows(
             label[i] = semantic[f]
             reflect[i] = reflectivity[f]
             cos_inc[i] = abs(normals[f, 0] * dirs_w[i, 0] + normals[f, 1] * dirs_w[i, 1] + normals[f, 2] * dirs_w[i, 2])
+        _atomics.publish(done, row)
 
 
 @njit(**_JIT)
-def trace_actor_rows(
-    isect, scenes, rayhit, first, step, width, order, r_first, nrow, j_first, ncol, near, e, b_vec, rt, axis, angle,
+def _actor_row(
+    isect, scenes, address, row, width, order, r_first, nrow, j_first, ncol, near, e, b_vec, rt, axis, angle,
     box_lo, box_hi, u, dirs_w, asset, face_offset, semantic, reflectivity, normals, instance_ids, rot0, rot1,
     pos0, pos1, period, dist, label, reflect, cos_inc, instance, velocity,
 ):  # fmt: skip
-    """Cast the pixels of rows first, first + step, ... that lie in actors' windows against those actors.
-
-    Actors are visited in ``order``, each over its window rows [r_first, r_first + nrow) x
-    columns j_first + [0, ncol) (mod width), and cast against their asset's BVH (``scenes``,
-    indexed by ``asset``) in their own frame at the pixel's firing time, cut at the nearest hit
-    so far: a hit replaces what the pixel holds only if strictly nearer, so of two actors at
-    exactly the same range the first in ``order`` wins. A pixel already nearer than the actor's
-    ``near`` distance cannot see it and is skipped.
-
-    The actor at time u is R(u) = R1 Exp(u * angle * axis), t(u) = t1 + u (t1 - t0), and a ray
-    becomes o = Exp(-u w) (u * e - b), d = Exp(-u w) rt d_w (see lidar.py; ``rt`` takes
-    world-axis directions into the actor's frame at the sweep's end). A ray that misses the
-    actor's bounding box (box_lo, box_hi in its frame, grown by 1 mm) is not cast: the test
-    costs less than an Embree call.
-
-    A hit writes distance, class, reflectivity, |cos incidence| (asset face normals, in the
-    asset's frame, against the ray there), instance id and velocity: the chord of the material
-    point between the actor's start and end poses (rot0/pos0, rot1/pos1: actor -> end frame)
-    over the sweep's period.
-    """
-    address = rayhit.ctypes.data
+    """Cast the pixels of one row that lie in actors' windows against those actors (see :func:`finish_rows`)."""
     for oi in range(order.size):
         k = order[oi]
+        if row < r_first[k] or row >= r_first[k] + nrow[k]:
+            continue
         kx, ky, kz = axis[k, 0], axis[k, 1], axis[k, 2]
         scene = scenes[asset[k]]
         lo, hi = (box_lo[k, 0], box_lo[k, 1], box_lo[k, 2]), (box_hi[k, 0], box_hi[k, 1], box_hi[k, 2])
-        row = r_first[k] + (first - r_first[k]) % step  # this job's first row in the window
-        while row < r_first[k] + nrow[k]:
-            for cc in range(ncol[k]):
-                p = row * width + (j_first[k] + cc) % width
-                lim = dist[p]
-                if lim <= near[k]:
-                    continue
-                uu = float(u[p])
-                ox, oy, oz = uu * e[k, 0] - b_vec[k, 0], uu * e[k, 1] - b_vec[k, 1], uu * e[k, 2] - b_vec[k, 2]
-                x, y, z = float(dirs_w[p, 0]), float(dirs_w[p, 1]), float(dirs_w[p, 2])
-                dx = rt[k, 0, 0] * x + rt[k, 0, 1] * y + rt[k, 0, 2] * z
-                dy = rt[k, 1, 0] * x + rt[k, 1, 1] * y + rt[k, 1, 2] * z
-                dz = rt[k, 2, 0] * x + rt[k, 2, 1] * y + rt[k, 2, 2] * z
-                if angle[k] != 0.0:
-                    c, s = _cos_sin(-uu * angle[k])
-                    kd = (kx * ox + ky * oy + kz * oz) * (1.0 - c)
-                    ox, oy, oz = (
-                        ox * c + (ky * oz - kz * oy) * s + kx * kd,
-                        oy * c + (kz * ox - kx * oz) * s + ky * kd,
-                        oz * c + (kx * oy - ky * ox) * s + kz * kd,
-                    )
-                    kd = (kx * dx + ky * dy + kz * dz) * (1.0 - c)
-                    dx, dy, dz = (
-                        dx * c + (ky * dz - kz * dy) * s + kx * kd,
-                        dy * c + (kz * dx - kx * dz) * s + ky * kd,
-                        dz * c + (kx * dy - ky * dx) * s + kz * kd,
-                    )
-                if not _meets_box(ox, oy, oz, dx, dy, dz, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], lim):
-                    continue
-                # Embree gets the ray in float32, as the BVH is; the hit point below uses the same values.
-                ox, oy, oz = np.float32(ox), np.float32(oy), np.float32(oz)
-                dx, dy, dz = np.float32(dx), np.float32(dy), np.float32(dz)
-                t, f = embree.intersect(isect, scene, address, ox, oy, oz, dx, dy, dz, lim)
-                if f < 0 or not t < lim:
-                    continue
-                g = face_offset[asset[k]] + f
-                dist[p] = t
-                label[p] = semantic[g]
-                reflect[p] = reflectivity[g]
-                cos_inc[p] = abs(normals[g, 0] * dx + normals[g, 1] * dy + normals[g, 2] * dz)
-                instance[p] = instance_ids[k]
-                bx, by, bz = float(ox) + float(t) * dx, float(oy) + float(t) * dy, float(oz) + float(t) * dz
-                for j in range(3):
-                    end = rot1[k, j, 0] * bx + rot1[k, j, 1] * by + rot1[k, j, 2] * bz + pos1[k, j]
-                    start = rot0[k, j, 0] * bx + rot0[k, j, 1] * by + rot0[k, j, 2] * bz + pos0[k, j]
-                    velocity[p, j] = (end - start) / period
-            row += step
+        for cc in range(ncol[k]):
+            p = row * width + (j_first[k] + cc) % width
+            lim = dist[p]
+            if lim <= near[k]:
+                continue
+            uu = float(u[p])
+            ox, oy, oz = uu * e[k, 0] - b_vec[k, 0], uu * e[k, 1] - b_vec[k, 1], uu * e[k, 2] - b_vec[k, 2]
+            x, y, z = float(dirs_w[p, 0]), float(dirs_w[p, 1]), float(dirs_w[p, 2])
+            dx = rt[k, 0, 0] * x + rt[k, 0, 1] * y + rt[k, 0, 2] * z
+            dy = rt[k, 1, 0] * x + rt[k, 1, 1] * y + rt[k, 1, 2] * z
+            dz = rt[k, 2, 0] * x + rt[k, 2, 1] * y + rt[k, 2, 2] * z
+            if angle[k] != 0.0:
+                c, s = _cos_sin(-uu * angle[k])
+                kd = (kx * ox + ky * oy + kz * oz) * (1.0 - c)
+                ox, oy, oz = (
+                    ox * c + (ky * oz - kz * oy) * s + kx * kd,
+                    oy * c + (kz * ox - kx * oz) * s + ky * kd,
+                    oz * c + (kx * oy - ky * ox) * s + kz * kd,
+                )
+                kd = (kx * dx + ky * dy + kz * dz) * (1.0 - c)
+                dx, dy, dz = (
+                    dx * c + (ky * dz - kz * dy) * s + kx * kd,
+                    dy * c + (kz * dx - kx * dz) * s + ky * kd,
+                    dz * c + (kx * dy - ky * dx) * s + kz * kd,
+                )
+            if not _meets_box(ox, oy, oz, dx, dy, dz, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], lim):
+                continue
+            # Embree gets the ray in float32, as the BVH is; the hit point below uses the same values.
+            ox, oy, oz = np.float32(ox), np.float32(oy), np.float32(oz)
+            dx, dy, dz = np.float32(dx), np.float32(dy), np.float32(dz)
+            t, f = embree.intersect(isect, scene, address, ox, oy, oz, dx, dy, dz, lim)
+            if f < 0 or not t < lim:
+                continue
+            g = face_offset[asset[k]] + f
+            dist[p] = t
+            label[p] = semantic[g]
+            reflect[p] = reflectivity[g]
+            cos_inc[p] = abs(normals[g, 0] * dx + normals[g, 1] * dy + normals[g, 2] * dz)
+            instance[p] = instance_ids[k]
+            bx, by, bz = float(ox) + float(t) * dx, float(oy) + float(t) * dy, float(oz) + float(t) * dz
+            for j in range(3):
+                end = rot1[k, j, 0] * bx + rot1[k, j, 1] * by + rot1[k, j, 2] * bz + pos1[k, j]
+                start = rot0[k, j, 0] * bx + rot0[k, j, 1] * by + rot0[k, j, 2] * bz + pos0[k, j]
+                velocity[p, j] = (end - start) / period
 
 
 @njit(**_INLINE)
@@ -320,12 +305,49 @@ def finish_pixels(
 
 @njit(**_JIT)
 def finish_rows(
-    first, step, width, dist, reflect, cos_inc, key, noise_std, use_noise, use_intensity, use_drop, use_cut,
-    attenuation, near_field, threshold, keep_scale, min_range, max_range, u, shift, r1, dirs_w,
-    out_range, out_intensity, out_xyz, out_valid, label, instance, velocity,
+    isect, scenes, rayhit, counters, done, width, order, r_first, nrow, j_first, ncol, near, e, b_vec, rt, axis,
+    angle, box_lo, box_hi, u, dirs_w, asset, face_offset, semantic, reflectivity, normals, instance_ids, rot0, rot1,
+    pos0, pos1, period, dist, label, reflect, cos_inc, instance, velocity, key, noise_std, use_noise,
+    use_intensity, use_drop, use_cut, attenuation, near_field, threshold, keep_scale, min_range, max_range, shift,
+    r1, out_range, out_intensity, out_xyz, out_valid,
 ):  # fmt: skip
-    """:func:`finish_pixels` for rows first, first + step, ... of a range image ``width`` wide."""
-    for row in range(first, dist.size // width, step):
+    """The second pass over a sweep's rows: the actors' casts, then the effects and outputs.
+
+    Rows are taken one at a time from ``counters[1]``, each once :func:`trace_static_rows` has
+    published it in ``done``.
+
+    Actors are visited in ``order``, each over its window rows [r_first, r_first + nrow) x
+    columns j_first + [0, ncol) (mod width), and cast against their asset's BVH (``scenes``,
+    indexed by ``asset``) in their own frame at the pixel's firing time, cut at the nearest hit
+    so far: a hit replaces what the pixel holds only if strictly nearer, so of two actors at
+    exactly the same range the first in ``order`` wins. A pixel already nearer than the actor's
+    ``near`` distance cannot see it and is skipped.
+
+    The actor at time u is R(u) = R1 Exp(u * angle * axis), t(u) = t1 + u (t1 - t0), and a ray
+    becomes o = Exp(-u w) (u * e - b), d = Exp(-u w) rt d_w (see lidar.py; ``rt`` takes
+    world-axis directions into the actor's frame at the sweep's end). A ray that misses the
+    actor's bounding box (box_lo, box_hi in its frame, grown by 1 mm) is not cast: the test
+    costs less than an Embree call.
+
+    A hit writes distance, class, reflectivity, |cos incidence| (asset face normals, in the
+    asset's frame, against the ray there), instance id and velocity: the chord of the material
+    point between the actor's start and end poses (rot0/pos0, rot1/pos1: actor -> end frame)
+    over the sweep's period. Then :func:`finish_pixels` on the row.
+    """
+    address = rayhit.ctypes.data
+    rows = dist.size // width
+    while True:
+        row = _atomics.claim(counters, 1)
+        if row >= rows:
+            break
+        while not _atomics.is_published(done, row):
+            pass  # another thread is still casting this row at the static world
+        if order.size:
+            _actor_row(
+                isect, scenes, address, row, width, order, r_first, nrow, j_first, ncol, near, e, b_vec, rt, axis,
+                angle, box_lo, box_hi, u, dirs_w, asset, face_offset, semantic, reflectivity, normals, instance_ids,
+                rot0, rot1, pos0, pos1, period, dist, label, reflect, cos_inc, instance, velocity,
+            )  # fmt: skip
         finish_pixels(
             row * width, (row + 1) * width, dist, reflect, cos_inc, key, noise_std, use_noise, use_intensity,
             use_drop, use_cut, attenuation, near_field, threshold, keep_scale, min_range, max_range, u, shift, r1,

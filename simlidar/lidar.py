@@ -130,6 +130,9 @@ class SpinningLidar:
         self._asset_scenes = np.zeros(0, np.uint64)
         self._asset_boxes = np.zeros((0, 2, 3))
         self._face_offset = np.zeros(0, np.int64)
+        self._asset_semantic = np.zeros(0, np.uint8)
+        self._asset_reflect = np.zeros(0, np.float32)
+        self._asset_normals = np.zeros((0, 3), np.float32)
         for asset in assets:
             self.add_asset(asset)
 
@@ -230,9 +233,11 @@ class SpinningLidar:
         threads = self.threads
         key = np.uint64(rng.bit_generator.random_raw())  # the pixels' random words (sensor.effects.pixel_words)
 
-        # One job per thread, over rows first, first + threads, ...: rays and the static cast, then (once
-        # the actors' windows and the random draws are ready) the actors' casts and the effects. A job's
-        # second part needs only its own rows' static hits, so jobs never wait for each other.
+        # One job per thread. Each takes rows from a shared counter for the rays and the static cast,
+        # then (once the actors' windows are ready) takes rows again for the actors' casts and the
+        # effects; a row's second pass waits for its first only if another thread is still on it.
+        counters = np.zeros(2, np.int64)
+        done = np.zeros(h, np.int64)
         started = [threading.Event() for _ in range(threads)]
         prepared = threading.Event()
         ready: dict = {}
@@ -241,8 +246,8 @@ class SpinningLidar:
             rayhit = self._rayhits[first]
             started[first].set()
             kernels.trace_static_rows(
-                embree.INTERSECT, scene, rayhit, first, threads, w, self._dirs, self._u, track.axis,
-                track.angle, track.r1, track.delta_w, track.offset, far, static.mesh.semantic, static.mesh.reflectivity,
+                embree.INTERSECT, scene, rayhit, counters, done, w, self._dirs, self._u, track.axis, track.angle,
+                track.r1, track.delta_w, track.offset, far, static.mesh.semantic, static.mesh.reflectivity,
                 static.normals, buf.dirs_w, buf.origin_w, buf.dist, out.label, buf.reflect, buf.cos_inc,
                 out.instance, out.velocity,
             )  # fmt: skip
@@ -250,20 +255,15 @@ class SpinningLidar:
             if not ready:  # preparing failed: the sweep raises
                 return
             plan = ready["plan"]
-            if plan is not None:
-                kernels.trace_actor_rows(
-                    embree.INTERSECT, self._asset_scenes, rayhit, first, threads, w, plan.order, *plan.window,
-                    plan.near, plan.e, plan.b, plan.rt, plan.axis, plan.angle, plan.box_lo, plan.box_hi, self._u,
-                    buf.dirs_w, actors.asset, self._face_offset, self._asset_semantic, self._asset_reflect,
-                    self._asset_normals, actors.instance, plan.rot0, plan.rot1, plan.pos0, plan.pos1, spec.period,
-                    buf.dist, out.label, buf.reflect, buf.cos_inc, out.instance, out.velocity,
-                )  # fmt: skip
             kernels.finish_rows(
-                first, threads, w, buf.dist, buf.reflect, buf.cos_inc, key, spec.range_noise_std,
-                effects.noise, effects.intensity, effects.drop, effects.range_cut, spec.attenuation,
-                NEAR_FIELD_RANGE, self._threshold, 1.0 - spec.drop_probability, spec.min_range, spec.max_range,
-                self._u, track.shift, track.r1, buf.dirs_w,
-                out.range, out.intensity, out.xyz, out.valid, out.label, out.instance, out.velocity,
+                embree.INTERSECT, self._asset_scenes, rayhit, counters, done, w, plan.order, *plan.window,
+                plan.near, plan.e, plan.b, plan.rt, plan.axis, plan.angle, plan.box_lo, plan.box_hi, self._u,
+                buf.dirs_w, plan.asset, self._face_offset, self._asset_semantic, self._asset_reflect,
+                self._asset_normals, plan.instance, plan.rot0, plan.rot1, plan.pos0, plan.pos1, spec.period,
+                buf.dist, out.label, buf.reflect, buf.cos_inc, out.instance, out.velocity,
+                key, spec.range_noise_std, effects.noise, effects.intensity, effects.drop, effects.range_cut,
+                spec.attenuation, NEAR_FIELD_RANGE, self._threshold, 1.0 - spec.drop_probability, spec.min_range,
+                spec.max_range, track.shift, track.r1, out.range, out.intensity, out.xyz, out.valid,
             )  # fmt: skip
 
         pool = _pool(threads)
@@ -274,7 +274,7 @@ class SpinningLidar:
             event.wait()
         try:
             # The actors' windows and motions: all that needs no static hit.
-            ready["plan"] = self._plan_actors(actors, s1, track) if len(actors) else None
+            ready["plan"] = self._plan_actors(actors, s1, track)
         except BaseException:
             ready.clear()
             raise
@@ -299,9 +299,11 @@ class SpinningLidar:
 
     # -- actors ----------------------------------------------------------------------------------------------
 
-    def _plan_actors(self, actors: ActorPoses, s1: np.ndarray, track: _Track) -> _ActorPlan | None:
+    def _plan_actors(self, actors: ActorPoses, s1: np.ndarray, track: _Track) -> _ActorPlan:
         """Each actor's window and motion in the end frame: all that needs no static hit, so it
-        can run while the static rays are cast. None when no actor can be seen."""
+        can run while the static rays are cast."""
+        if len(actors) == 0:
+            return _NO_ACTORS
         to_end = invert(s1)
         q0 = to_end @ actors.pose_start  # actor -> end frame at the start and the end of the sweep
         q1 = to_end @ actors.pose_end
@@ -327,12 +329,10 @@ class SpinningLidar:
             self.spec.elevation, self.spec.columns, float(self._cast_range), motion,
             r_first, nrow, j_first, ncol, near, reach,
         )  # fmt: skip
-        order = np.flatnonzero(reach & (nrow > 0) & (ncol > 0))
-        if order.size == 0:
-            return None
         return _ActorPlan(
-            actors=actors,
-            order=order,
+            asset=actors.asset,
+            instance=actors.instance,
+            order=np.flatnonzero(reach & (nrow > 0) & (ncol > 0)),
             window=(r_first, nrow, j_first, ncol),
             near=near,
             e=np.einsum("aij,aj->ai", rt, track.shift - (t1 - t0)),
@@ -353,7 +353,8 @@ class SpinningLidar:
 class _ActorPlan:
     """What one sweep's actor casting needs, per actor (A,) in the end frame; see _plan_actors."""
 
-    actors: ActorPoses
+    asset: np.ndarray  # (A,) int64 asset index
+    instance: np.ndarray  # (A,) int32 instance id
     order: np.ndarray  # the actors that can be seen, in the order their casts break ties
     window: tuple  # first row, row count, first column, column count
     near: np.ndarray  # nearest distance a ray can meet the actor at
@@ -384,6 +385,19 @@ class _Track:
 
 
 _WINDOW_SAMPLES = np.linspace(-1.0, 0.0, 5)  # times (rotations before the end) at which windows are bounded
+
+
+def _no_actors() -> _ActorPlan:
+    """The plan of a sweep without actors (typed, empty arrays: the kernels' signatures stay the same)."""
+    ints, vec, mat = np.zeros(0, np.int64), np.zeros((0, 3)), np.zeros((0, 3, 3))
+    return _ActorPlan(
+        asset=ints, instance=np.zeros(0, np.int32), order=ints, window=(ints, ints, ints, ints),
+        near=np.zeros(0, np.float32), e=vec, b=vec, rt=mat, axis=vec, angle=np.zeros(0), box_lo=vec, box_hi=vec,
+        rot0=mat, rot1=mat, pos0=vec, pos1=vec,
+    )  # fmt: skip
+
+
+_NO_ACTORS = _no_actors()
 
 
 @dataclass(frozen=True, eq=False)
