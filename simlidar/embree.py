@@ -161,7 +161,6 @@ class TriangleScene:
         lib.rtcCommitScene(scene)
         state.check(f"build a BVH of {len(faces)} triangles")
         self.handle = int(scene)
-        self.num_faces = len(faces)
 
     def __del__(self):
         handle, self.handle = getattr(self, "handle", 0), 0

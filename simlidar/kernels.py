@@ -19,6 +19,7 @@ import numpy as np
 from numba import njit
 
 from . import _atomics, embree
+from .sensor.effects import SPLITMIX64
 
 __all__ = [
     "actor_windows", "finish_pixels", "finish_rows", "sensor_rays", "trace_static_rows",
@@ -214,9 +215,7 @@ _D0, _D1, _D2, _D3 = (7.784695709041462e-03, 3.224671290700398e-01, 2.4451341371
 _TWO_M32 = 2.0**-32
 
 
-_GOLDEN = np.uint64(0x9E3779B97F4A7C15)
-_MIX1 = np.uint64(0xBF58476D1CE4E5B9)
-_MIX2 = np.uint64(0x94D049BB133111EB)
+_GOLDEN, _MIX1, _MIX2 = SPLITMIX64
 
 
 @njit(**_INLINE)

@@ -33,6 +33,7 @@ from .spec import LidarSpec
 __all__ = [
     "DETECTION_EXPONENT",
     "NEAR_FIELD_RANGE",
+    "SPLITMIX64",
     "Effects",
     "detection_probability",
     "detection_threshold",
@@ -57,9 +58,9 @@ _ACKLAM_D = (7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e00,
 _ACKLAM_LOW = 0.02425
 
 
-_GOLDEN = np.uint64(0x9E3779B97F4A7C15)
-_MIX1 = np.uint64(0xBF58476D1CE4E5B9)
-_MIX2 = np.uint64(0x94D049BB133111EB)
+# SplitMix64's increment and its two multipliers (the kernels use the same ones).
+SPLITMIX64 = (np.uint64(0x9E3779B97F4A7C15), np.uint64(0xBF58476D1CE4E5B9), np.uint64(0x94D049BB133111EB))
+_GOLDEN, _MIX1, _MIX2 = SPLITMIX64
 
 
 def pixel_words(key: int, n: int) -> np.ndarray:
