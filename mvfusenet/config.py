@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from simlidar.classes import Semantic
 
 __all__ = [
+    "BOX_PARAMS",
     "CONFIGS",
     "DETECTION_CLASSES",
     "POINT_FEATURES",
@@ -45,12 +46,18 @@ __all__ = [
 # The detector's classes, in the order of the heatmap channels.
 DETECTION_CLASSES: tuple[Semantic, ...] = (Semantic.VEHICLE, Semantic.PEDESTRIAN, Semantic.BICYCLE)
 
+# Box parameters regressed at an object's centre cell: the paper's BEV box [dx / c, dy / c, log l, log w,
+# cos yaw, sin yaw] (centre offset in cells, log size, orientation), then the vertical extent [z, log h]
+# (box centre height in the sensor frame, log height) so that detections are whole 3D boxes.
+BOX_PARAMS = 8
+
 # Per-point features of Section 3.1, in channel order of an input RV image. The model reads the
 # point coordinates back from channels 0:3 (own frame) and 3:6 (reference frame): keep them raw.
 POINT_FEATURES: tuple[str, ...] = ("x", "y", "z", "x_ref", "y_ref", "z_ref", "intensity")
 
 VIEWS = ("rv", "bev", "both")
 STRATEGIES = ("sequential", "one-shot")
+CENTRE_TARGETS = ("cell", "gaussian")
 
 
 def _positive(name: str, value: float) -> None:
@@ -299,6 +306,9 @@ class TrajectorySpec:
     rroi_cells:     samples per side of the ROI (bilinear, from the backbone output).
     rroi_channels:  1x1-conv reduction of the backbone features before sampling.
     rroi_convs:     stride-2 Conv 3x3 layers on the ROI before its MLP.
+    unit_speed:     per detection class (m/s): the heads predict waypoint t in units of unit_speed x t
+                    (and its Laplace scale relative to that), so every output starts at the scale of
+                    its target.
     """
 
     horizon: int = 30
@@ -307,10 +317,13 @@ class TrajectorySpec:
     rroi_cells: int = 30
     rroi_channels: int = 32
     rroi_convs: int = 3
+    unit_speed: tuple[float, ...] = (10.0, 1.5, 5.0)
 
     def __post_init__(self) -> None:
         for name in ("horizon", "hidden", "rroi_m", "rroi_cells", "rroi_channels"):
             _positive(f"trajectory.{name}", getattr(self, name))
+        if len(self.unit_speed) != len(DETECTION_CLASSES) or min(self.unit_speed) <= 0:
+            raise ValueError(f"trajectory.unit_speed needs one positive speed per class ({len(DETECTION_CLASSES)})")
         if self.rroi_convs < 0:
             raise ValueError("trajectory.rroi_convs must be non-negative")
 
@@ -321,6 +334,12 @@ class LossSpec:
 
     gt_laplace_scale: scale (m) of the ground-truth Laplace of every waypoint, both axes. The labels are
     exact, so this is the resolution asked of a forecast; it also keeps the KL finite (a delta has none).
+    centre_target:    "cell": the centre cell is 1, every other cell 0 (the paper's wording), sigmoid
+                      focal loss with ``focal_alpha``; "gaussian": the centre cell is 1 and the cells
+                      around it carry a Gaussian of the object's size that only lowers their weight as
+                      negatives (CenterNet's penalty-reduced focal loss, the "centerdet" the paper cites).
+    gaussian_overlap: the Gaussian's radius is the largest centre shift that keeps this box IoU
+                      (CornerNet's rule); at least ``gaussian_min_radius`` cells.
     """
 
     focal_gamma: float = 2.0
@@ -329,6 +348,10 @@ class LossSpec:
     smooth_l1_beta: float = 1.0
     gt_laplace_scale: float = 0.1
     trajectory_weight: float = 1.0
+    centre_target: str = "gaussian"
+    gaussian_overlap: float = 0.1
+    gaussian_min_radius: int = 1
+    negative_power: float = 4.0
 
     def __post_init__(self) -> None:
         if self.focal_gamma < 0:
@@ -337,6 +360,12 @@ class LossSpec:
             raise ValueError("loss.focal_alpha must be in [0, 1]")
         _positive("loss.smooth_l1_beta", self.smooth_l1_beta)
         _positive("loss.gt_laplace_scale", self.gt_laplace_scale)
+        if self.centre_target not in CENTRE_TARGETS:
+            raise ValueError(f"loss.centre_target must be one of {CENTRE_TARGETS}, got {self.centre_target!r}")
+        if not 0.0 < self.gaussian_overlap < 1.0:
+            raise ValueError("loss.gaussian_overlap must be in (0, 1)")
+        if self.gaussian_min_radius < 0:
+            raise ValueError("loss.gaussian_min_radius must be non-negative")
 
 
 @dataclass(frozen=True)
@@ -443,6 +472,8 @@ class MVFuseNetConfig:
         backbone = d["backbone"]
         decode = dict(d["decode"])
         decode["nms_iou"] = tuple(decode["nms_iou"])
+        trajectory = dict(d["trajectory"])
+        trajectory["unit_speed"] = tuple(trajectory["unit_speed"])
         return cls(
             name=d["name"],
             rv=RVSpec(**d["rv"]),
@@ -460,7 +491,7 @@ class MVFuseNetConfig:
                 rv_only_convs=backbone["rv_only_convs"],
             ),
             head=HeadSpec(**d["head"]),
-            trajectory=TrajectorySpec(**d["trajectory"]),
+            trajectory=TrajectorySpec(**trajectory),
             loss=LossSpec(**d["loss"]),
             decode=DecodeSpec(**decode),
             augment=AugmentSpec(**d["augment"]),

@@ -2,7 +2,8 @@
 
 1. Centre probabilities sigmoid(logits); a candidate is a 3x3 local maximum of its class's map with a
    probability of at least ``decode.score_threshold``; at most ``pre_nms_top_k`` per class and frame.
-2. Its box: centre = cell centre + (dx, dy) * cell, size = exp(log l, log w), yaw = atan2(sin, cos).
+2. Its box: centre = cell centre + (dx, dy) * cell, size = exp(log l, log w), yaw = atan2(sin, cos);
+   its vertical extent: centre height z, height exp(log h).
 3. Rotated-IoU NMS per class (``decode.nms_iou``), then the ``max_detections`` best of the frame.
 4. The trajectory heads forecast every kept detection from its own box (rotated ROI for vehicles,
    centre cell otherwise).
@@ -26,7 +27,7 @@ from .detections import FrameDetections
 from .model.heads import DenseDetections
 from .model.mvfusenet import MVFuseNet
 
-__all__ = ["Candidates", "decode_boxes", "detect", "find_candidates"]
+__all__ = ["Candidates", "decode_boxes", "decode_vertical", "detect", "find_candidates"]
 
 LOG_SIZE_MAX = 5.0  # exp(5) = 148 m: no actor is larger; keeps an untrained head from overflowing
 
@@ -34,19 +35,23 @@ LOG_SIZE_MAX = 5.0  # exp(5) = 148 m: no actor is larger; keeps an untrained hea
 @dataclass(frozen=True)
 class Candidates:
     """Detections of one frame before trajectories (numpy): boxes (N, 5) [x, y, l, w, yaw] float64,
-    scores (N,) float32, class_index (N,) int64 into DETECTION_CLASSES, cell (N, 2) int64 output cell."""
+    scores (N,) float32, class_index (N,) int64 into DETECTION_CLASSES, cell (N, 2) int64 output cell,
+    vertical (N, 2) float64 [z, h]."""
 
     boxes: np.ndarray
     scores: np.ndarray
     class_index: np.ndarray
     cell: np.ndarray
+    vertical: np.ndarray
 
     def __len__(self) -> int:
         return len(self.scores)
 
     @classmethod
     def empty(cls) -> Candidates:
-        return cls(np.zeros((0, 5)), np.zeros(0, np.float32), np.zeros(0, np.int64), np.zeros((0, 2), np.int64))
+        return cls(
+            np.zeros((0, 5)), np.zeros(0, np.float32), np.zeros(0, np.int64), np.zeros((0, 2), np.int64), np.zeros((0, 2))
+        )
 
 
 def decode_boxes(box: torch.Tensor, cell: torch.Tensor, size_m: float, cell_m: float) -> torch.Tensor:
@@ -58,6 +63,11 @@ def decode_boxes(box: torch.Tensor, cell: torch.Tensor, size_m: float, cell_m: f
     return torch.stack([cx + box[:, 0] * cell_m, cy + box[:, 1] * cell_m, size[:, 0], size[:, 1], yaw], dim=1)
 
 
+def decode_vertical(box: torch.Tensor) -> torch.Tensor:
+    """Vertical extents (N, 2) [z, h] from box parameters (N, 8)."""
+    return torch.stack([box[:, 6], torch.exp(box[:, 7].clamp(max=LOG_SIZE_MAX))], dim=1)
+
+
 def find_candidates(dense: DenseDetections, config: MVFuseNetConfig) -> list[Candidates]:
     """Peaks, boxes and NMS of each frame of a batch of dense outputs."""
     spec = config.decode
@@ -66,7 +76,7 @@ def find_candidates(dense: DenseDetections, config: MVFuseNetConfig) -> list[Can
     b, k, n, _ = scores.shape
     out = []
     for bi in range(b):
-        boxes_l, scores_l, class_l, cell_l = [], [], [], []
+        boxes_l, scores_l, class_l, cell_l, vert_l = [], [], [], [], []
         for ki in range(k):
             s_flat = scores[bi, ki].flatten()
             flat = torch.where(peaks[bi, ki].flatten(), s_flat, torch.full_like(s_flat, -1.0))
@@ -77,17 +87,19 @@ def find_candidates(dense: DenseDetections, config: MVFuseNetConfig) -> list[Can
             cell = torch.stack([sel // n, sel % n], dim=1)
             params = dense.box[bi, ki, :, cell[:, 0], cell[:, 1]].T.float()
             boxes = decode_boxes(params, cell, config.bev.roi_m, config.bev.out_cell_m).cpu().numpy().astype(np.float64)
+            vertical = decode_vertical(params).cpu().numpy().astype(np.float64)
             sc = s_flat[sel].cpu().numpy()
             keep = nms_rotated(boxes, sc, spec.nms_iou[ki])
             boxes_l.append(boxes[keep])
+            vert_l.append(vertical[keep])
             scores_l.append(sc[keep])
             class_l.append(np.full(len(keep), ki, dtype=np.int64))
             cell_l.append(cell.cpu().numpy()[keep])
         if boxes_l:
             boxes, sc = np.concatenate(boxes_l), np.concatenate(scores_l)
-            cls, cell = np.concatenate(class_l), np.concatenate(cell_l)
+            cls, cell, vert = np.concatenate(class_l), np.concatenate(cell_l), np.concatenate(vert_l)
             order = np.argsort(-sc, kind="stable")[: spec.max_detections]
-            out.append(Candidates(boxes[order], sc[order], cls[order], cell[order]))
+            out.append(Candidates(boxes[order], sc[order], cls[order], cell[order], vert[order]))
         else:
             out.append(Candidates.empty())
     return out
@@ -130,6 +142,8 @@ def detect(model: MVFuseNet, inputs: ModelInputs) -> list[FrameDetections]:
                 waypoints=waypoints[start:end],
                 waypoint_scales=scales[start:end],
                 scale_yaw=frame_yaw[start:end],
+                z=c.vertical[:, 0],
+                height=c.vertical[:, 1],
             )
         )
         start = end

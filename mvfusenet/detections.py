@@ -1,7 +1,9 @@
-"""Per-frame detections and ground truth as plain numpy records (no torch: metrics need no GPU).
+"""Per-frame detections and ground truth as plain numpy records (no torch: metrics need no GPU), and the
+one rule for which actors a frame is evaluated against.
 
-Boxes here are BEV boxes ``[x, y, l, w, yaw]`` in the reference sensor frame of the frame (the model
-detects and is evaluated in BEV; Sec. 3.5 parameterises a box by centre, size and orientation only).
+Boxes here are BEV boxes ``[x, y, l, w, yaw]`` in the reference sensor frame of the frame (the model is
+evaluated in BEV; Sec. 3.5 parameterises a box by centre, size and orientation). The vertical extent
+(centre ``z`` and ``height``) rides beside it, so that a 3D box ``[x, y, z, l, w, h, yaw]`` can be written.
 """
 
 from __future__ import annotations
@@ -10,9 +12,29 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["BEV_BOX_DIM", "FrameDetections", "GroundTruth"]
+from simlidar.classes import Semantic
+
+__all__ = ["BEV_BOX_DIM", "DETECTION_SEMANTICS", "FrameDetections", "GroundTruth", "ground_truth_mask"]
 
 BEV_BOX_DIM = 5
+# The detection classes (mvfusenet.config.DETECTION_CLASSES, repeated here without importing the config).
+DETECTION_SEMANTICS: tuple[Semantic, ...] = (Semantic.VEHICLE, Semantic.PEDESTRIAN, Semantic.BICYCLE)
+
+
+def ground_truth_mask(boxes, classes, num_points, roi_m: float, min_points: int) -> np.ndarray:
+    """Which labelled actors of a frame count (N,) bool: a detection class, at least ``min_points``
+    LiDAR returns in the frame's sweep ("objects observed in the current sweep", Sec. 3.4), and the box
+    centre inside the square ROI of side ``roi_m`` centred on the sensor. The same actors are the
+    training targets and the evaluation ground truth."""
+    boxes = np.asarray(boxes, dtype=np.float64).reshape(-1, 7)
+    classes = np.asarray(classes).reshape(len(boxes))
+    num_points = np.asarray(num_points).reshape(len(boxes))
+    half = roi_m / 2
+    # (-S/2, S/2] on both axes: the cells of the conventions.md BEV grid (row 0 holds x = S/2)
+    x, y = boxes[:, 0], boxes[:, 1]
+    inside = (x > -half) & (x <= half) & (y > -half) & (y <= half)
+    return np.isin(classes, [int(c) for c in DETECTION_SEMANTICS]) & (num_points >= min_points) & inside
+
 
 
 def _as(a, dtype, shape_tail: tuple[int, ...], name: str, n: int | None) -> np.ndarray:
@@ -35,6 +57,7 @@ class FrameDetections:
                      predicted in, whose heading in the reference frame is ``scale_yaw``.
     scale_yaw:       (N,) float64 that heading: the box yaw for vehicles forecast from a rotated ROI,
                      0 (the sensor axes) for actors forecast from their centre cell.
+    z, height:       (N,) float64 box centre height and box height (m); NaN where not predicted.
     """
 
     boxes: np.ndarray
@@ -43,6 +66,8 @@ class FrameDetections:
     waypoints: np.ndarray
     waypoint_scales: np.ndarray
     scale_yaw: np.ndarray
+    z: np.ndarray | None = None
+    height: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         boxes = _as(self.boxes, np.float64, (BEV_BOX_DIM,), "boxes", None)
@@ -57,9 +82,15 @@ class FrameDetections:
         object.__setattr__(self, "waypoints", waypoints)
         object.__setattr__(self, "waypoint_scales", _as(self.waypoint_scales, np.float32, (t, 2), "scales", n))
         object.__setattr__(self, "scale_yaw", _as(self.scale_yaw, np.float64, (), "scale_yaw", n))
+        _vertical(self, n)
 
     def __len__(self) -> int:
         return self.boxes.shape[0]
+
+    @property
+    def boxes_3d(self) -> np.ndarray:
+        """(N, 7) [x, y, z, l, w, h, yaw]."""
+        return _boxes_3d(self.boxes, self.z, self.height)
 
     @classmethod
     def empty(cls, horizon: int) -> FrameDetections:
@@ -82,6 +113,8 @@ class GroundTruth:
     future:       (N, T, 2) float64 future centres, same frame.
     future_valid: (N, T) bool.
     track_ids:    (N,) int64.
+    velocity:     (N, 2) float64 velocity over ground (m/s), sensor axes; NaN where unknown.
+    z, height:    (N,) float64 box centre height and box height (m); NaN where unknown.
     """
 
     boxes: np.ndarray
@@ -89,6 +122,9 @@ class GroundTruth:
     future: np.ndarray
     future_valid: np.ndarray
     track_ids: np.ndarray
+    velocity: np.ndarray | None = None
+    z: np.ndarray | None = None
+    height: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         boxes = _as(self.boxes, np.float64, (BEV_BOX_DIM,), "boxes", None)
@@ -102,6 +138,47 @@ class GroundTruth:
         object.__setattr__(self, "future", future)
         object.__setattr__(self, "future_valid", _as(self.future_valid, bool, (t,), "future_valid", n))
         object.__setattr__(self, "track_ids", _as(self.track_ids, np.int64, (), "track_ids", n))
+        v = np.full((n, 2), np.nan) if self.velocity is None else self.velocity
+        object.__setattr__(self, "velocity", _as(v, np.float64, (2,), "velocity", n))
+        _vertical(self, n)
 
     def __len__(self) -> int:
         return self.boxes.shape[0]
+
+    @property
+    def boxes_3d(self) -> np.ndarray:
+        """(N, 7) [x, y, z, l, w, h, yaw]."""
+        return _boxes_3d(self.boxes, self.z, self.height)
+
+    @classmethod
+    def from_labels(
+        cls, boxes, classes, num_points, future, future_valid, track_ids, velocities, roi_m: float, min_points: int
+    ) -> GroundTruth:
+        """The evaluation ground truth of a frame's labels (``ground_truth_mask``): boxes (N, 7), classes
+        (N,), num_points (N,), future (N, T, 2), future_valid (N, T), track_ids (N,), velocities (N, 3).
+        Non-finite waypoints count as invalid."""
+        boxes = np.asarray(boxes, dtype=np.float64).reshape(-1, 7)
+        n = len(boxes)
+        keep = ground_truth_mask(boxes, classes, num_points, roi_m, min_points)
+        future = np.asarray(future, dtype=np.float64).reshape(n, -1, 2)
+        valid = np.asarray(future_valid, dtype=bool).reshape(n, -1) & np.all(np.isfinite(future), axis=-1)
+        return cls(
+            boxes=boxes[keep][:, [0, 1, 3, 4, 6]],
+            classes=np.asarray(classes).reshape(n)[keep].astype(np.uint8),
+            future=np.where(valid[..., None], future, 0.0)[keep],
+            future_valid=valid[keep],
+            track_ids=np.asarray(track_ids).reshape(n)[keep].astype(np.int64),
+            velocity=np.asarray(velocities, dtype=np.float64).reshape(n, 3)[keep, :2],
+            z=boxes[keep, 2],
+            height=boxes[keep, 5],
+        )
+
+
+def _vertical(record, n: int) -> None:
+    for name in ("z", "height"):
+        value = getattr(record, name)
+        object.__setattr__(record, name, _as(np.full(n, np.nan) if value is None else value, np.float64, (), name, n))
+
+
+def _boxes_3d(bev: np.ndarray, z: np.ndarray, height: np.ndarray) -> np.ndarray:
+    return np.stack([bev[:, 0], bev[:, 1], z, bev[:, 2], bev[:, 3], height, bev[:, 4]], axis=1).reshape(-1, 7)

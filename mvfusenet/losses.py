@@ -2,7 +2,7 @@
 
 - L_cls: sigmoid focal loss (gamma = 2, alpha = 0.25 as in RetinaNet) on every class and BEV output cell
   against the centre-cell targets, summed and divided by the number of objects (at least 1).
-- L_reg: smooth-L1 (beta = 1) on the 6 box parameters at each object's centre cell, summed over the
+- L_reg: smooth-L1 (beta = 1) on the 8 box parameters (the paper's 6 and the vertical extent) at each object's centre cell, summed over the
   parameters and averaged over the objects; lambda = 0.2.
 - L_traj: per waypoint, KL(ground truth || prediction) of 2D Laplace distributions with independent
   axes (the sum of the two 1D KLs), averaged over the valid waypoints of an actor (the paper's
@@ -25,7 +25,15 @@ from .data.sample import Targets
 from .model.heads import TrajectoryOutput
 from .model.mvfusenet import ModelOutput
 
-__all__ = ["LossBreakdown", "detection_losses", "laplace_kl", "mvfusenet_loss", "sigmoid_focal_loss", "trajectory_loss"]
+__all__ = [
+    "LossBreakdown",
+    "detection_losses",
+    "laplace_kl",
+    "mvfusenet_loss",
+    "penalty_reduced_focal_loss",
+    "sigmoid_focal_loss",
+    "trajectory_loss",
+]
 
 
 def sigmoid_focal_loss(logits: torch.Tensor, targets: torch.Tensor, gamma: float = 2.0, alpha: float = 0.25):
@@ -35,6 +43,18 @@ def sigmoid_focal_loss(logits: torch.Tensor, targets: torch.Tensor, gamma: float
     p_t = p * targets + (1 - p) * (1 - targets)
     alpha_t = alpha * targets + (1 - alpha) * (1 - targets)
     return alpha_t * (1 - p_t) ** gamma * ce
+
+
+def penalty_reduced_focal_loss(logits: torch.Tensor, heatmap: torch.Tensor, gamma: float = 2.0, beta: float = 4.0):
+    """Element-wise CenterNet focal loss: -(1 - p)^gamma log p where the heatmap is 1, and
+    -(1 - y)^beta p^gamma log(1 - p) elsewhere (y the Gaussian heatmap; same shape as logits)."""
+    pos = heatmap >= 1.0
+    log_p = F.logsigmoid(logits)
+    log_not_p = F.logsigmoid(-logits)
+    p = torch.exp(log_p)
+    pos_loss = -((1 - p) ** gamma) * log_p
+    neg_loss = -((1 - heatmap) ** beta) * p**gamma * log_not_p
+    return torch.where(pos, pos_loss, neg_loss)
 
 
 def laplace_kl(mu1: torch.Tensor, b1: torch.Tensor, mu2: torch.Tensor, b2: torch.Tensor) -> torch.Tensor:
@@ -66,10 +86,14 @@ def detection_losses(output: ModelOutput, targets: Targets, spec: LossSpec) -> t
     logits = output.dense.cls_logits
     obj = targets.objects
     num = max(len(obj), 1)
-    cls = sigmoid_focal_loss(logits, targets.heatmap, spec.focal_gamma, spec.focal_alpha).sum() / num
+    if spec.centre_target == "gaussian":
+        elementwise = penalty_reduced_focal_loss(logits, targets.heatmap, spec.focal_gamma, spec.negative_power)
+    else:
+        elementwise = sigmoid_focal_loss(logits, targets.heatmap, spec.focal_gamma, spec.focal_alpha)
+    cls = elementwise.sum() / num
     if len(obj) == 0:
         return cls, output.dense.box.sum() * 0.0  # keeps the graph (and DDP) happy without objects
-    pred = output.dense.box[obj.batch_index, obj.class_index, :, obj.cell[:, 0], obj.cell[:, 1]]  # (M, 6)
+    pred = output.dense.box[obj.batch_index, obj.class_index, :, obj.cell[:, 0], obj.cell[:, 1]]  # (M, BOX_PARAMS)
     reg = F.smooth_l1_loss(pred, obj.box, beta=spec.smooth_l1_beta, reduction="none").sum(dim=1).mean()
     return cls, reg
 

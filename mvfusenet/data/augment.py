@@ -60,9 +60,9 @@ def augment_frames(frames: Sequence[FrameLike], transform: np.ndarray) -> list[F
             valid=valid,
             intensity=s.intensity,
             range=np.where(valid, np.linalg.norm(xyz, axis=-1), 0.0).astype(np.float32),
-            time=s.time,
-            label=s.label,
-            instance=s.instance,
+            time=getattr(s, "time", None),
+            label=getattr(s, "label", None),
+            instance=getattr(s, "instance", None),
         )
         boxes = np.asarray(f.boxes, dtype=np.float64).reshape(-1, 7)
         out.append(

@@ -9,8 +9,10 @@ Targets (Sec. 3.4-3.5) on the BEV output grid, for the actors of the detection c
 ``min_points`` points in the reference sweep and their centre inside the ROI:
 
 - heatmap: per class, 1 in the cell that contains the actor's centre (the paper's centre-cell
-  classification; no Gaussian), else 0;
-- box: [dx / c, dy / c, log l, log w, cos yaw, sin yaw] relative to that cell;
+  classification), else 0; with ``loss.centre_target = "gaussian"`` the other cells hold a Gaussian
+  of the actor's size around its centre cell (max over actors), which the loss uses only to lower
+  their weight as negatives (see ``gaussian_radius``);
+- box: [dx / c, dy / c, log l, log w, cos yaw, sin yaw, z, log h] relative to that cell;
 - trajectory: the 30 future centres with their valid mask.
 
 Two actors of one class whose centres share a cell: the one closest to the cell centre is the target
@@ -26,15 +28,41 @@ import torch
 
 from simlidar.geometry import invert, transform_points
 
-from ..config import DETECTION_CLASSES, MVFuseNetConfig
-from ..detections import GroundTruth
+from ..config import BOX_PARAMS, DETECTION_CLASSES, MVFuseNetConfig
+from ..detections import GroundTruth, ground_truth_mask
 from ..grids import bev_cell_centres, bev_cells
 from ..projection import points_to_rv
 from .augment import augment_frames
 from .contract import FrameLike
 from .sample import ObjectTargets, Sample, SampleMeta
 
-__all__ = ["build_sample", "check_elevation", "make_targets", "rv_inputs"]
+__all__ = ["build_sample", "check_elevation", "gaussian_radius", "make_targets", "rv_inputs"]
+
+
+def gaussian_radius(length: np.ndarray, width: np.ndarray, overlap: float) -> np.ndarray:
+    """The shift d (same unit as the sizes) of a box along both of its axes at which it still overlaps
+    its unshifted self with IoU ``overlap``: (l - d)(w - d) = 2 o l w / (1 + o), the smaller root.
+
+    CornerNet/CenterNet's rule for how far from the true centre a detection is still nearly right.
+    """
+    l, w = np.asarray(length, dtype=np.float64), np.asarray(width, dtype=np.float64)
+    k = 2.0 * overlap * l * w / (1.0 + overlap)
+    s = l + w
+    return 0.5 * (s - np.sqrt(np.maximum(s * s - 4.0 * (l * w - k), 0.0)))
+
+
+def _splat_gaussians(heatmap: np.ndarray, cls: np.ndarray, i: np.ndarray, j: np.ndarray, radius: np.ndarray) -> None:
+    """Max-combine exp(-(di^2 + dj^2) / 2 sigma^2), sigma = (2r + 1) / 6, over |di|, |dj| <= r around
+    each (class, cell) into ``heatmap`` (K, n, n) in place; the centre cell gets exactly 1."""
+    n = heatmap.shape[1]
+    for c, ci, cj, r in zip(cls.tolist(), i.tolist(), j.tolist(), radius.tolist(), strict=True):
+        d = np.arange(-r, r + 1)
+        sigma = (2 * r + 1) / 6.0
+        g = np.exp(-(d[:, None] ** 2 + d[None, :] ** 2) / (2.0 * sigma * sigma))
+        i0, i1 = max(ci - r, 0), min(ci + r + 1, n)
+        j0, j1 = max(cj - r, 0), min(cj + r + 1, n)
+        patch = g[i0 - (ci - r) : i1 - (ci - r), j0 - (cj - r) : j1 - (cj - r)]
+        np.maximum(heatmap[c, i0:i1, j0:j1], patch, out=heatmap[c, i0:i1, j0:j1])
 
 
 def check_elevation(elevation, height: int) -> np.ndarray:
@@ -107,18 +135,13 @@ def make_targets(frame: FrameLike, config: MVFuseNetConfig) -> tuple[torch.Tenso
     for k, c in enumerate(DETECTION_CLASSES):
         class_index[classes == c] = k
     i, j, inside = bev_cells(boxes[:, 0], boxes[:, 1], roi, cell)
-    keep = np.nonzero((class_index >= 0) & (num_points >= config.min_points) & inside)[0]
-
+    counted = ground_truth_mask(boxes, classes, num_points, roi, config.min_points)
+    keep = np.nonzero(counted & inside)[0]
+    gt = GroundTruth.from_labels(
+        boxes, classes, num_points, future, future_valid, track_ids, frame.velocities, roi, config.min_points
+    )
     future_valid = future_valid & np.all(np.isfinite(future), axis=-1)
     future = np.where(future_valid[..., None], future, 0.0)
-    bev = boxes[:, [0, 1, 3, 4, 6]]
-    gt = GroundTruth(
-        boxes=bev[keep],
-        classes=classes[keep].astype(np.uint8),
-        future=future[keep],
-        future_valid=future_valid[keep],
-        track_ids=track_ids[keep],
-    )
 
     # One target per (class, cell): the object closest to the cell centre.
     cx, cy = bev_cell_centres(i, j, roi, cell)
@@ -134,6 +157,10 @@ def make_targets(frame: FrameLike, config: MVFuseNetConfig) -> tuple[torch.Tenso
     sel = np.sort(np.asarray(chosen, dtype=np.int64))
 
     heatmap = np.zeros((config.num_classes, n, n), dtype=np.float32)
+    if config.loss.centre_target == "gaussian" and len(keep):
+        r = gaussian_radius(boxes[keep, 3] / cell, boxes[keep, 4] / cell, config.loss.gaussian_overlap)
+        r = np.maximum(r.astype(np.int64), config.loss.gaussian_min_radius)
+        _splat_gaussians(heatmap, class_index[keep], i[keep], j[keep], r)
     heatmap[class_index[sel], i[sel], j[sel]] = 1.0
     b = boxes[sel]
     box = np.stack(
@@ -144,17 +171,19 @@ def make_targets(frame: FrameLike, config: MVFuseNetConfig) -> tuple[torch.Tenso
             np.log(b[:, 4]),
             np.cos(b[:, 6]),
             np.sin(b[:, 6]),
+            b[:, 2],
+            np.log(b[:, 5]),
         ],
         axis=1,
     )
     if len(sel) and not np.all(np.isfinite(box)):
-        raise ValueError(f"frame t={frame.timestamp}: a target box has a non-positive length or width")
+        raise ValueError(f"frame t={frame.timestamp}: a target box has a non-positive length, width or height")
     m = len(sel)
     objects = ObjectTargets(
         batch_index=torch.zeros(m, dtype=torch.long),
         class_index=torch.from_numpy(class_index[sel]),
         cell=torch.from_numpy(np.stack([i[sel], j[sel]], axis=1).reshape(m, 2)),
-        box=torch.from_numpy(box.astype(np.float32).reshape(m, 6)),
+        box=torch.from_numpy(box.astype(np.float32).reshape(m, BOX_PARAMS)),
         centre=torch.from_numpy(b[:, :2].astype(np.float32)),
         yaw=torch.from_numpy(b[:, 6].astype(np.float32)),
         size=torch.from_numpy(b[:, 3:5].astype(np.float32)),

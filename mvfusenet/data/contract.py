@@ -20,20 +20,15 @@ __all__ = ["FrameArrays", "FrameLike", "MapLike", "SensorLike", "SweepArrays", "
 
 @runtime_checkable
 class SweepLike(Protocol):
-    """One LiDAR sweep as an H x W range image (H beams, W columns of the sensor).
+    """One LiDAR sweep as an H x W range image (H beams, W columns of the sensor): what the model reads.
 
-    xyz (H, W, 3) float32 sensor frame at sweep end; valid (H, W) bool; intensity (H, W) float32;
-    range (H, W) float32; time (H, W) float64 firing time; label (H, W) uint8 Semantic; instance (H, W)
-    int32 track id of the actor hit (meaningful where label is an actor class).
+    xyz (H, W, 3) float32 sensor frame at sweep end; valid (H, W) bool; intensity (H, W) float32.
+    (The reader's sweeps carry more: range, firing time, per-point labels; the model does not read them.)
     """
 
     xyz: np.ndarray
     valid: np.ndarray
     intensity: np.ndarray
-    range: np.ndarray
-    time: np.ndarray
-    label: np.ndarray
-    instance: np.ndarray
 
 
 @runtime_checkable
@@ -80,15 +75,16 @@ class SensorLike(Protocol):
 
 @dataclass(frozen=True)
 class SweepArrays:
-    """A concrete ``SweepLike``."""
+    """A concrete ``SweepLike``, with the reader's other per-pixel arrays where known (else None): range
+    (H, W) float32, time (H, W) float64 firing time, label (H, W) uint8 Semantic, instance (H, W) int32."""
 
     xyz: np.ndarray
     valid: np.ndarray
     intensity: np.ndarray
-    range: np.ndarray
-    time: np.ndarray
-    label: np.ndarray
-    instance: np.ndarray
+    range: np.ndarray | None = None
+    time: np.ndarray | None = None
+    label: np.ndarray | None = None
+    instance: np.ndarray | None = None
 
 
 @dataclass(frozen=True)

@@ -85,8 +85,9 @@ class ObjectTargets:
     batch_index:  (M,) int64 sample of each object (0 inside a ``Sample``).
     class_index:  (M,) int64 into DETECTION_CLASSES.
     cell:         (M, 2) int64 (row, column) of the centre cell on the BEV output grid.
-    box:          (M, 6) float32 [dx / c, dy / c, log l, log w, cos yaw, sin yaw]: the centre's offset
-                  from the cell centre in cells, log size in metres, orientation.
+    box:          (M, 8) float32 [dx / c, dy / c, log l, log w, cos yaw, sin yaw, z, log h]: the centre's
+                  offset from the cell centre in cells, log size in metres, orientation, box centre
+                  height (m, sensor frame) and log height.
     centre:       (M, 2) float32 (x, y), reference frame.
     yaw:          (M,) float32.
     size:         (M, 2) float32 (l, w) metres.

@@ -12,7 +12,7 @@ import math
 import numpy as np
 import torch
 
-from ..config import MVFuseNetConfig
+from ..config import BOX_PARAMS, MVFuseNetConfig
 from .sample import ActorQueries, ModelInputs, ObjectTargets, Targets
 
 __all__ = ["synthetic_inputs", "synthetic_queries", "synthetic_targets", "uniform_elevation"]
@@ -92,7 +92,7 @@ def synthetic_targets(
         batch_index=queries.batch_index,
         class_index=queries.class_index,
         cell=queries.cell,
-        box=torch.randn((m, 6), generator=g),
+        box=torch.randn((m, BOX_PARAMS), generator=g),
         centre=queries.centre,
         yaw=queries.yaw,
         size=torch.ones(m, 2),

@@ -1,7 +1,7 @@
 """Output heads (Sec. 3.4): dense detection, and per-actor trajectories (rotated ROI or centre cell).
 
 Detection: per class, whether a BEV output cell holds an object's centre (logit), and that object's box
-[dx / c, dy / c, log l, log w, cos yaw, sin yaw] relative to the cell.
+[dx / c, dy / c, log l, log w, cos yaw, sin yaw, z, log h] relative to the cell (``BOX_PARAMS``).
 
 Trajectory: T waypoints per actor, each a 2D Laplace (position, scale) with independent axes. Vehicles
 (with ``variant.rroi``) are forecast from a 60 x 60 m rotated ROI of the backbone features centred on the
@@ -21,7 +21,7 @@ from torch import nn
 
 from simlidar.classes import Semantic
 
-from ..config import DETECTION_CLASSES, HeadSpec, MVFuseNetConfig, TrajectorySpec
+from ..config import BOX_PARAMS, DETECTION_CLASSES, HeadSpec, MVFuseNetConfig, TrajectorySpec
 from ..data.sample import ActorQueries
 from .layers import ConvBNReLU, conv_stack
 
@@ -35,13 +35,12 @@ __all__ = [
     "rroi_grid",
 ]
 
-BOX_PARAMS = 6
 LOG_SCALE_MIN, LOG_SCALE_MAX = -6.0, 6.0
 
 
 @dataclass(frozen=True)
 class DenseDetections:
-    """cls_logits: (B, K, n_out, n_out) centre logits; box: (B, K, 6, n_out, n_out) box parameters."""
+    """cls_logits: (B, K, n_out, n_out) centre logits; box: (B, K, 8, n_out, n_out) box parameters."""
 
     cls_logits: torch.Tensor
     box: torch.Tensor
@@ -181,6 +180,11 @@ class TrajectoryHeads(nn.Module):
             else CellTrajectoryHead(in_channels, spec)
             for rroi in self.rroi_class
         )
+        # Each head's outputs are in units of its class's distance at ``unit_speed``: waypoint t (at
+        # (t + 1) dt) is raw x unit; its log scale is raw + log unit. Targets of tens of metres then start
+        # at the same O(1) scale as every other output, within reach of Adam's per-parameter steps.
+        times = (torch.arange(spec.horizon, dtype=torch.float32) + 1) * config.sweep_period_s
+        self.register_buffer("unit", torch.tensor(spec.unit_speed, dtype=torch.float32)[:, None] * times, persistent=False)
 
     def forward(self, features: torch.Tensor, queries: ActorQueries) -> TrajectoryOutput:
         m, t = len(queries), self.horizon
@@ -193,9 +197,10 @@ class TrajectoryHeads(nn.Module):
             raw = raw.index_copy(0, idx, head(features, queries.select(idx)))
             if self.rroi_class[k]:
                 frame_yaw = frame_yaw.index_copy(0, idx, queries.yaw[idx].to(features.dtype))
+        unit = self.unit.to(features.dtype)[queries.class_index][..., None]  # (M, T, 1)
         return TrajectoryOutput(
-            offset=raw[..., :2],
-            log_scale=raw[..., 2:],
+            offset=raw[..., :2] * unit,
+            log_scale=raw[..., 2:] + torch.log(unit),
             frame_yaw=frame_yaw,
             origin=queries.centre.to(features.dtype),
         )

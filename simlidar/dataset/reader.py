@@ -16,8 +16,15 @@ import numpy as np
 from ..sensor import LidarSpec
 from ..sweep import Sweep, firing_fractions
 from .format import FORMAT_NAME, FORMAT_VERSION, FRAME_ARRAYS, MANIFEST, frame_member, sequence_dir, shard_name
+from .npzfile import NpzReader
 
-__all__ = ["Dataset", "DatasetError", "Frame", "open_dataset"]
+__all__ = ["LABEL_ARRAYS", "Dataset", "DatasetError", "Frame", "FrameLabels", "open_dataset"]
+
+# What ``Dataset.labels`` reads: everything of a frame but its range image.
+LABEL_ARRAYS: tuple[str, ...] = (
+    "timestamp", "ego_pose", "boxes", "classes", "track_ids", "velocities", "num_points",
+    "future", "future_valid", "past", "past_valid",
+)  # fmt: skip
 
 
 class DatasetError(ValueError):
@@ -56,6 +63,28 @@ class Frame:
     past: np.ndarray
     past_valid: np.ndarray
     map: object
+    sequence: int
+    index_in_sequence: int
+
+    def __len__(self) -> int:
+        return len(self.boxes)
+
+
+@dataclass(frozen=True, eq=False)
+class FrameLabels:
+    """A frame's labels without its sweep (``Dataset.labels``): the fields of ``Frame`` of the same names."""
+
+    timestamp: float
+    ego_pose: np.ndarray
+    boxes: np.ndarray
+    classes: np.ndarray
+    track_ids: np.ndarray
+    velocities: np.ndarray
+    num_points: np.ndarray
+    future: np.ndarray
+    future_valid: np.ndarray
+    past: np.ndarray
+    past_valid: np.ndarray
     sequence: int
     index_in_sequence: int
 
@@ -135,7 +164,7 @@ class Dataset(Sequence[Frame]):
     def _open_shard(self, sequence: int, shard: int):
         path = self.path / sequence_dir(sequence) / shard_name(shard)
         try:
-            return np.load(path, allow_pickle=False)
+            return NpzReader(path)
         except FileNotFoundError:
             raise DatasetError(f"{path}: missing") from None
         except Exception as exc:  # a damaged zip raises several kinds
@@ -167,21 +196,43 @@ class Dataset(Sequence[Frame]):
         offset.setflags(write=False)
         return offset
 
-    def __getitem__(self, index):
-        if isinstance(index, slice):
-            return [self[i] for i in range(*index.indices(len(self)))]
+    def _location(self, index) -> _Location:
         n = len(self)
         if not isinstance(index, int | np.integer) or not -n <= index < n:
             raise IndexError(f"frame index {index} out of range for a dataset of {n} frames")
-        loc = self._locations[int(index) % n]
+        return self._locations[int(index) % n]
+
+    def _read(self, loc: _Location, names) -> dict[str, np.ndarray]:
         data = self._shard(loc.sequence, loc.shard)
         where = self.path / sequence_dir(loc.sequence) / shard_name(loc.shard)
         try:
-            a = {spec.name: data[frame_member(loc.slot, spec.name)] for spec in FRAME_ARRAYS}
+            return {name: data[frame_member(loc.slot, name)] for name in names}
         except KeyError as exc:
             raise DatasetError(f"{where}: missing {exc}") from None
         except Exception as exc:  # zlib, CRC or header errors of a damaged member
             raise DatasetError(f"{where}: damaged ({exc}); run `simlidar validate`") from None
+
+    def read(self, index: int, names) -> dict[str, np.ndarray]:
+        """Some arrays of one frame by their format names (``FRAME_ARRAYS``), decompressing only those."""
+        known = {spec.name for spec in FRAME_ARRAYS}
+        unknown = [name for name in names if name not in known]
+        if unknown:
+            raise ValueError(f"unknown frame arrays {unknown}; known: {sorted(known)}")
+        return self._read(self._location(index), names)
+
+    def labels(self, index: int) -> FrameLabels:
+        """One frame's labels and pose without its sweep: a fraction of the cost of ``ds[index]``."""
+        loc = self._location(index)
+        a = self._read(loc, LABEL_ARRAYS)
+        return FrameLabels(
+            timestamp=float(a.pop("timestamp")), sequence=loc.sequence, index_in_sequence=loc.index_in_sequence, **a
+        )
+
+    def __getitem__(self, index):
+        if isinstance(index, slice):
+            return [self[i] for i in range(*index.indices(len(self)))]
+        loc = self._location(index)
+        a = self._read(loc, [spec.name for spec in FRAME_ARRAYS])
         timestamp = float(a["timestamp"])
         sweep = Sweep(
             range=a["range"],

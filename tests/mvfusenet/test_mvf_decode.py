@@ -8,7 +8,7 @@ import math
 import numpy as np
 import torch
 
-from mvfusenet.config import get_config
+from mvfusenet.config import BOX_PARAMS, get_config
 from mvfusenet.data import synthetic_inputs, uniform_elevation
 from mvfusenet.decode import detect, find_candidates
 from mvfusenet.model import DenseDetections, MVFuseNet
@@ -17,14 +17,16 @@ from simlidar.classes import Semantic
 TINY = get_config("tiny")
 
 
-def _box_params(dx, dy, length, width, yaw):
-    return torch.tensor([dx, dy, math.log(length), math.log(width), math.cos(yaw), math.sin(yaw)])
+def _box_params(dx, dy, length, width, yaw, z=-1.0, height=1.5):
+    return torch.tensor(
+        [dx, dy, math.log(length), math.log(width), math.cos(yaw), math.sin(yaw), z, math.log(height)]
+    )
 
 
 def test_peaks_boxes_and_nms_hand_made():
     n = TINY.bev.n_out  # 32 cells of 1 m: cell (i, j) centre x = 15.5 - i, y = 15.5 - j
     logits = torch.full((1, 3, n, n), -10.0)
-    box = torch.zeros(1, 3, 6, n, n)
+    box = torch.zeros(1, 3, BOX_PARAMS, n, n)
     logits[0, 0, 5, 7] = 3.0  # a vehicle peak
     box[0, 0, :, 5, 7] = _box_params(0.25, -0.5, 4.5, 2.0, 0.3)
     logits[0, 0, 5, 8] = 2.0  # its neighbour: not a 3x3 maximum
@@ -39,6 +41,7 @@ def test_peaks_boxes_and_nms_hand_made():
     np.testing.assert_allclose(c.boxes[0], [15.5 - 5 + 0.25, 15.5 - 7 - 0.5, 4.5, 2.0, 0.3], rtol=1e-6, atol=1e-6)
     np.testing.assert_allclose(c.boxes[1], [15.5 - 25 - 0.1, 15.5 - 3 + 0.2, 0.6, 0.5, -1.0], rtol=1e-6, atol=1e-6)
     assert c.cell.tolist() == [[5, 7], [25, 3]]
+    np.testing.assert_allclose(c.vertical, [[-1.0, 1.5], [-1.0, 1.5]], rtol=1e-6)
 
 
 def _model_that_fires_everywhere(config):

@@ -82,23 +82,30 @@ def test_trajectory_loss_hand_values():
     assert trajectory_loss(empty, torch.zeros(0, 2, 2), torch.zeros(0, 2, dtype=torch.bool), spec) == 0.0
 
 
-def test_total_loss_hand_values():
-    # One sample, one class, 2 x 2 cells, all logits 0, one object at cell (0, 1).
-    spec = LossSpec(gt_laplace_scale=0.5)
+@pytest.mark.parametrize("centre_target", ["cell", "gaussian"])
+def test_total_loss_hand_values(centre_target):
+    # One sample, one class, 2 x 2 cells, all logits 0 (p = 1/2), one object at cell (0, 1); with the
+    # Gaussian target its neighbour (0, 0) holds 0.5.
+    spec = LossSpec(gt_laplace_scale=0.5, centre_target=centre_target)
     heatmap = torch.zeros(1, 1, 2, 2)
     heatmap[0, 0, 0, 1] = 1.0
-    box_target = torch.tensor([[0.5, -0.5, 1.0, 0.0, 1.0, 0.0]])
+    if centre_target == "gaussian":
+        heatmap[0, 0, 0, 0] = 0.5
+    box_target = torch.tensor([[0.5, -0.5, 1.0, 0.0, 1.0, 0.0, 2.0, 0.0]])
     objects = ObjectTargets(
         batch_index=torch.tensor([0]), class_index=torch.tensor([0]), cell=torch.tensor([[0, 1]]), box=box_target,
         centre=torch.tensor([[1.0, 2.0]]), yaw=torch.tensor([0.0]), size=torch.tensor([[1.0, 1.0]]),
         future=torch.tensor([[[1.0, 2.0]]]), future_valid=torch.tensor([[True]]), track_id=torch.tensor([7]),
     )  # fmt: skip
-    dense = DenseDetections(cls_logits=torch.zeros(1, 1, 2, 2), box=torch.zeros(1, 1, 6, 2, 2))
+    dense = DenseDetections(cls_logits=torch.zeros(1, 1, 2, 2), box=torch.zeros(1, 1, 8, 2, 2))
     lb = math.log(0.5)
     traj = _traj([[[0.0, 1.0]]], [[[lb, lb]]], [0.0], [[1.0, 2.0]])
     out = mvfusenet_loss(ModelOutput(dense, traj), Targets(heatmap, objects), spec)
-    cls = (0.25 * 0.25 * LN2 + 3 * 0.75 * 0.25 * LN2) / 1
-    box = 0.125 + 0.125 + 0.5 + 0.0 + 0.5 + 0.0  # smooth-L1, beta 1: x^2 / 2 below 1, |x| - 1/2 from 1
+    if centre_target == "cell":  # alpha 1/4 for the positive, 3/4 for the negatives; (1 - p_t)^2 = 1/4
+        cls = (0.25 * 0.25 * LN2 + 3 * 0.75 * 0.25 * LN2) / 1
+    else:  # positive (1 - p)^2 ln 2; negatives (1 - y)^4 p^2 ln 2: y = 0.5 once, y = 0 twice
+        cls = (0.25 + 0.0625 * 0.25 + 2 * 0.25) * LN2
+    box = 0.125 + 0.125 + 0.5 + 0.0 + 0.5 + 0.0 + 1.5 + 0.0  # smooth-L1, beta 1: x^2 / 2 below 1, |x| - 1/2 from 1
     traj_kl = 1.0 / 0.5 + math.exp(-1.0 / 0.5) - 1  # y off by 1 m, equal scales 0.5: d/b + e^{-d/b} - 1
     torch.testing.assert_close(out.classification, torch.tensor(cls))
     torch.testing.assert_close(out.box, torch.tensor(box))

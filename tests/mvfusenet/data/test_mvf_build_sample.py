@@ -57,7 +57,8 @@ def test_targets_encode_the_reference_boxes(sample, scene_frames):
     ref = scene_frames[-1]
     obj = sample.objects
     assert len(obj) == len(ref.boxes)  # every actor of the scene is seen and inside the tiny ROI
-    assert sample.heatmap.sum() == len(obj)
+    # The centre cells are exactly 1 and nothing else is (the Gaussian around them stays below 1).
+    assert (sample.heatmap == 1).sum() == len(obj)
     assert sample.heatmap[obj.class_index, obj.cell[:, 0], obj.cell[:, 1]].eq(1).all()
     decoded = decode_boxes(obj.box.double(), obj.cell, TINY.bev.roi_m, TINY.bev.out_cell_m).numpy()
     order = np.argsort(obj.track_id.numpy())
@@ -92,7 +93,7 @@ def test_target_filters_and_same_cell_actors(scene_frames):
     # GT keeps both same-cell vehicles; the target keeps the one nearer the cell centre.
     assert sorted(gt.track_ids.tolist()) == [1, 2, 6]
     assert sorted(obj.track_id.tolist()) == [2, 6]
-    assert heatmap.sum() == 2
+    assert (heatmap == 1).sum() == 2
 
 
 def test_empty_sweep_builds(scene_frames, elevation):

@@ -8,7 +8,7 @@ import itertools
 import pytest
 import torch
 
-from mvfusenet.config import STRATEGIES, VIEWS, get_config
+from mvfusenet.config import BOX_PARAMS, STRATEGIES, VIEWS, get_config
 from mvfusenet.data import synthetic_inputs, synthetic_queries, uniform_elevation
 from mvfusenet.model import MVFuseNet, resolve
 
@@ -48,7 +48,7 @@ def test_shapes_through_every_stage(temporal, backbone, strategy, inputs, querie
             assert bb.rv.shape[0] == b and bb.rv.shape[2:] == (h, w)
         dense = model.detect_dense(bb.features)
         assert dense.cls_logits.shape == (b, 3, n_out, n_out)
-        assert dense.box.shape == (b, 3, 6, n_out, n_out)
+        assert dense.box.shape == (b, 3, BOX_PARAMS, n_out, n_out)
         traj = model.forecast(bb.features, queries)
         m = len(queries)
         assert traj.offset.shape == traj.log_scale.shape == (m, 30, 2)

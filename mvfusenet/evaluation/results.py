@@ -1,0 +1,81 @@
+"""An ``Evaluation`` as the paper shows it (Table 2's layout) and as the JSON of ``eval`` / ``score``.
+
+JSON (docs/evaluation.md), AP in percent, L2 in centimetres, ``null`` where a value is undefined (a
+class without ground truth has no AP; without a true positive, no L2):
+
+    {"frames": int, "checkpoint": str|null, "config": str|null,
+     "classes": {"vehicle": {"ap": {"0.5": %, "0.7": %}, "l2_cm": {"0": cm, "1": cm, "3": cm},
+                             "gt": int, "detections": int}, "pedestrian": {...}, "bicycle": {...}}}
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from ..metrics import Evaluation
+
+__all__ = ["evaluation_json", "format_table"]
+
+
+def _number(value: float, scale: float = 1.0) -> float | None:
+    return None if value is None or math.isnan(value) else round(value * scale, 4)
+
+
+def _key(value: float) -> str:
+    return f"{value:g}"
+
+
+def evaluation_json(evaluation: Evaluation, checkpoint: str | None = None, config: str | None = None) -> dict:
+    """The documented JSON object of an evaluation."""
+    classes = {}
+    for semantic, m in evaluation.classes.items():
+        classes[semantic.name.lower()] = {
+            "ap": {_key(t): _number(v) for t, v in m.ap.items()},
+            "l2_cm": {_key(h): _number(v, 100.0) for h, v in m.l2.items()},
+            "gt": m.num_gt,
+            "detections": m.num_pred,
+        }
+    return {"frames": evaluation.frames, "checkpoint": checkpoint, "config": config, "classes": classes}
+
+
+def _cell(value: float | None, width: int) -> str:
+    return f"{'-':>{width}}" if value is None or math.isnan(value) else f"{value:>{width}.1f}"
+
+
+def format_table(rows: Sequence[tuple[str, Evaluation]], baseline: bool = True) -> str:
+    """Table 2's layout: one row per named evaluation; per class AP at both IoU thresholds and L2 (cm) at
+    each horizon. With ``baseline``, a row "constant velocity" under each evaluation shows the L2 of a
+    constant-velocity forecast from the same true positives (with their actors' true velocities)."""
+    if not rows:
+        return ""
+    first = rows[0][1]
+    label_w = max(12, *(len(name) + 2 for name, _ in rows), len("  constant velocity"))
+    w = 6
+    head1, head2, head3 = [" " * label_w], [" " * label_w], [f"{'':<{label_w}}"]
+    for semantic, m in first.classes.items():
+        n_ap, n_l2 = len(m.ap), len(m.l2)
+        group = (n_ap + n_l2) * (w + 1) - 1
+        head1.append(f"{semantic.name.lower():^{group}}")
+        head2.append(f"{'AP (%)':^{n_ap * (w + 1) - 1}} {'L2 (cm)':^{n_l2 * (w + 1) - 1}}")
+        head3.append(" ".join([f"{t:>{w}g}" for t in m.ap] + [f"{h:>{w - 1}g}s" for h in m.l2]))
+    lines = [" | ".join(head1), " | ".join(head2), " | ".join(head3)]
+    lines.append("-" * len(lines[-1]))
+    for name, ev in rows:
+        cells = [f"{name:<{label_w}}"]
+        cv_cells = [f"{'  constant velocity':<{label_w}}"]
+        for m in ev.classes.values():
+            ap = [_cell(v, w) for v in m.ap.values()]
+            l2 = [_cell(v * 100.0, w) for v in m.l2.values()]
+            cells.append(" ".join(ap + l2))
+            cv = [" " * w for _ in m.ap] + [_cell(v * 100.0, w) for v in m.l2_constant_velocity.values()]
+            cv_cells.append(" ".join(cv))
+        lines.append(" | ".join(cells))
+        if baseline:
+            lines.append(" | ".join(cv_cells))
+    counts = "; ".join(
+        f"{s.name.lower()}: {m.num_gt} ground truth, {m.num_pred} detections, {m.num_tp} true positives"
+        for s, m in first.classes.items()
+    )
+    lines.append(f"{first.frames} frames; {counts} (first row)")
+    return "\n".join(lines)
