@@ -50,7 +50,11 @@ class Candidates:
     @classmethod
     def empty(cls) -> Candidates:
         return cls(
-            np.zeros((0, 5)), np.zeros(0, np.float32), np.zeros(0, np.int64), np.zeros((0, 2), np.int64), np.zeros((0, 2))
+            np.zeros((0, 5)),
+            np.zeros(0, np.float32),
+            np.zeros(0, np.int64),
+            np.zeros((0, 2), np.int64),
+            np.zeros((0, 2)),
         )
 
 

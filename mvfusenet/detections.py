@@ -36,7 +36,6 @@ def ground_truth_mask(boxes, classes, num_points, roi_m: float, min_points: int)
     return np.isin(classes, [int(c) for c in DETECTION_SEMANTICS]) & (num_points >= min_points) & inside
 
 
-
 def _as(a, dtype, shape_tail: tuple[int, ...], name: str, n: int | None) -> np.ndarray:
     a = np.asarray(a, dtype=dtype)
     if a.ndim != 1 + len(shape_tail) or a.shape[1:] != shape_tail or (n is not None and a.shape[0] != n):

@@ -1,9 +1,11 @@
 """Training losses (Sec. 3.5): L = L_cls + lambda L_reg + L_traj.
 
-- L_cls: sigmoid focal loss (gamma = 2, alpha = 0.25 as in RetinaNet) on every class and BEV output cell
-  against the centre-cell targets, summed and divided by the number of objects (at least 1).
-- L_reg: smooth-L1 (beta = 1) on the 8 box parameters (the paper's 6 and the vertical extent) at each object's centre cell, summed over the
-  parameters and averaged over the objects; lambda = 0.2.
+- L_cls: focal loss (gamma = 2) on every class and BEV output cell, summed and divided by the number of
+  objects (at least 1). With ``centre_target = "gaussian"`` (the default) CenterNet's penalty-reduced
+  form: -(1 - p)^2 log p at centre cells, -(1 - y)^4 p^2 log(1 - p) elsewhere (y the Gaussian heatmap);
+  with "cell" the sigmoid focal loss of RetinaNet (alpha = 0.25) against 0/1 centre-cell targets.
+- L_reg: smooth-L1 (beta = 1) on the 8 box parameters (the paper's 6, then z and log h) at each object's
+  centre cell, summed over the parameters and averaged over the objects; lambda = 0.2.
 - L_traj: per waypoint, KL(ground truth || prediction) of 2D Laplace distributions with independent
   axes (the sum of the two 1D KLs), averaged over the valid waypoints of an actor (the paper's
   1/T sum_t), then over the actors with any valid waypoint. The ground truth is a Laplace at the true

@@ -222,7 +222,9 @@ def _candidate_pairs(
     pi, gi = pi[near], gi[near]
     iou = np.empty(len(pi))
     for s in range(0, len(pi), _PAIR_CHUNK):
-        iou[s : s + _PAIR_CHUNK] = paired_iou_bev(pred_boxes[pi[s : s + _PAIR_CHUNK]], gt_boxes[gi[s : s + _PAIR_CHUNK]])
+        iou[s : s + _PAIR_CHUNK] = paired_iou_bev(
+            pred_boxes[pi[s : s + _PAIR_CHUNK]], gt_boxes[gi[s : s + _PAIR_CHUNK]]
+        )
     keep = iou > 0
     return pi[keep], gi[keep], iou[keep]
 

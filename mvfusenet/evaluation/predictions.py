@@ -88,7 +88,9 @@ class PredictionsHeader:
         if not isinstance(d, dict) or d.get("format") != FORMAT_NAME:
             raise PredictionsError(f"{where}: not an {FORMAT_NAME} file")
         if d.get("version") != FORMAT_VERSION:
-            raise PredictionsError(f"{where}: predictions format version {d.get('version')!r}, this reads {FORMAT_VERSION}")
+            raise PredictionsError(
+                f"{where}: predictions format version {d.get('version')!r}, this reads {FORMAT_VERSION}"
+            )
         d.pop("format"), d.pop("version")
         names = {f for f in cls.__dataclass_fields__}
         missing = sorted(names - set(d) - {"checkpoint", "config", "variant"})
@@ -152,9 +154,7 @@ def _fixed(values: np.ndarray, inner: tuple[int, ...], dtype):
     return arr
 
 
-def write_predictions(
-    path: str | Path, header: PredictionsHeader, detections: Sequence[FrameDetections]
-) -> None:
+def write_predictions(path: str | Path, header: PredictionsHeader, detections: Sequence[FrameDetections]) -> None:
     """Write ``detections[k]`` (the detections of dataset frame ``header.frames[k]``) atomically."""
     import pyarrow as pa
     import pyarrow.parquet as pq
@@ -260,8 +260,8 @@ def read_predictions(path: str | Path) -> Predictions:
     scales = values("waypoint_scale", np.float32, (t, 2))
     scale_yaw = values("scale_yaw", np.float64, ())
     listed = np.asarray(header.frames, dtype=np.int64)
-    pos = np.searchsorted(listed, frame)
-    in_header = (pos < len(listed)) & (listed[np.minimum(pos, max(len(listed) - 1, 0))] == frame) if len(listed) else np.zeros(n, bool)
+    pos = np.minimum(np.searchsorted(listed, frame), max(len(listed) - 1, 0))
+    in_header = listed[pos] == frame if len(listed) else np.zeros(n, dtype=bool)
     checks = (
         (~in_header, "frame {f} is not among the header's frames"),
         (~((scores >= 0) & (scores <= 1)), "score must be in [0, 1]"),

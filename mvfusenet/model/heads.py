@@ -184,7 +184,9 @@ class TrajectoryHeads(nn.Module):
         # (t + 1) dt) is raw x unit; its log scale is raw + log unit. Targets of tens of metres then start
         # at the same O(1) scale as every other output, within reach of Adam's per-parameter steps.
         times = (torch.arange(spec.horizon, dtype=torch.float32) + 1) * config.sweep_period_s
-        self.register_buffer("unit", torch.tensor(spec.unit_speed, dtype=torch.float32)[:, None] * times, persistent=False)
+        self.register_buffer(
+            "unit", torch.tensor(spec.unit_speed, dtype=torch.float32)[:, None] * times, persistent=False
+        )
 
     def forward(self, features: torch.Tensor, queries: ActorQueries) -> TrajectoryOutput:
         m, t = len(queries), self.horizon

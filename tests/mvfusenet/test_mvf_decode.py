@@ -18,9 +18,7 @@ TINY = get_config("tiny")
 
 
 def _box_params(dx, dy, length, width, yaw, z=-1.0, height=1.5):
-    return torch.tensor(
-        [dx, dy, math.log(length), math.log(width), math.cos(yaw), math.sin(yaw), z, math.log(height)]
-    )
+    return torch.tensor([dx, dy, math.log(length), math.log(width), math.cos(yaw), math.sin(yaw), z, math.log(height)])
 
 
 def test_peaks_boxes_and_nms_hand_made():
