@@ -16,8 +16,10 @@ from .model.mvfusenet import MVFuseNet
 __all__ = [
     "FORMAT_VERSION",
     "Checkpoint",
+    "CheckpointError",
     "WarmStart",
     "load_checkpoint",
+    "model_from",
     "model_from_checkpoint",
     "save_checkpoint",
     "warm_start",
@@ -28,17 +30,27 @@ FORMAT_VERSION = 1
 
 @dataclass(frozen=True)
 class Checkpoint:
-    """config: the model's configuration; state_dict: its tensors (the beam table included); step."""
+    """config: the model's configuration; state_dict: its tensors (the beam table included); step; extra:
+    what else the file holds (a training run's best.pt: the metric it was kept by; last.pt: the
+    optimiser, schedule and RNG states)."""
 
     config: MVFuseNetConfig
     state_dict: dict[str, torch.Tensor]
     step: int
+    extra: dict
 
 
-def save_checkpoint(path: str | Path, model: MVFuseNet, step: int = 0) -> None:
-    """Write atomically (temporary file, then rename): a killed run never leaves half a checkpoint."""
+class CheckpointError(ValueError):
+    """A checkpoint that cannot be used; the message names the file."""
+
+
+def save_checkpoint(path: str | Path, model: MVFuseNet, step: int = 0, extra: dict | None = None) -> None:
+    """Write atomically (temporary file, then rename): a killed run never leaves half a checkpoint.
+
+    ``extra``: more plain entries (tensors, numbers, strings, lists, dicts) stored beside the model."""
     path = Path(path)
-    payload = {
+    payload = dict(extra or {})
+    payload |= {
         "format": FORMAT_VERSION,
         "config": model.config.to_dict(),
         "state_dict": model.state_dict(),
@@ -50,17 +62,38 @@ def save_checkpoint(path: str | Path, model: MVFuseNet, step: int = 0) -> None:
 
 
 def load_checkpoint(path: str | Path, map_location: str | torch.device = "cpu") -> Checkpoint:
-    payload = torch.load(path, map_location=map_location, weights_only=True)
-    if payload.get("format") != FORMAT_VERSION:
-        raise ValueError(f"{path}: checkpoint format {payload.get('format')!r}, this code reads {FORMAT_VERSION}")
-    return Checkpoint(MVFuseNetConfig.from_dict(payload["config"]), payload["state_dict"], int(payload["step"]))
+    """Read a checkpoint with ``weights_only=True``; a ``CheckpointError`` names a file that is not one."""
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(f"{path}: no such checkpoint")
+    try:
+        payload = torch.load(path, map_location=map_location, weights_only=True)
+    except Exception as exc:  # truncated zips, pickles of non-tensor objects, ... raise many kinds
+        raise CheckpointError(f"{path}: not a readable checkpoint ({type(exc).__name__}: {exc})") from None
+    if not isinstance(payload, dict) or payload.get("format") != FORMAT_VERSION:
+        got = payload.get("format") if isinstance(payload, dict) else type(payload).__name__
+        raise CheckpointError(f"{path}: checkpoint format {got!r}, this code reads {FORMAT_VERSION}")
+    try:
+        config = MVFuseNetConfig.from_dict(payload["config"])
+    except (KeyError, TypeError, ValueError) as exc:
+        raise CheckpointError(f"{path}: its configuration does not load ({exc})") from None
+    extra = {k: v for k, v in payload.items() if k not in ("format", "config", "state_dict", "step")}
+    return Checkpoint(config, payload["state_dict"], int(payload["step"]), extra)
 
 
 def model_from_checkpoint(path: str | Path, map_location: str | torch.device = "cpu") -> MVFuseNet:
-    ckpt = load_checkpoint(path, map_location)
-    model = MVFuseNet(ckpt.config, ckpt.state_dict["elevation"].double().cpu().numpy())
-    model.load_state_dict(ckpt.state_dict)
-    return model.to(map_location)
+    return model_from(load_checkpoint(path, map_location), path).to(map_location)
+
+
+def model_from(ckpt: Checkpoint, path: str | Path = "checkpoint") -> MVFuseNet:
+    """The model of a loaded checkpoint (on the CPU); a ``CheckpointError`` if its tensors do not fit its
+    configuration."""
+    try:
+        model = MVFuseNet(ckpt.config, ckpt.state_dict["elevation"].double().cpu().numpy())
+        model.load_state_dict(ckpt.state_dict)
+    except (KeyError, RuntimeError, ValueError) as exc:
+        raise CheckpointError(f"{path}: its weights do not fit its configuration ({exc})") from None
+    return model
 
 
 @dataclass(frozen=True)

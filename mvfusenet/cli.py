@@ -1,5 +1,8 @@
-"""The ``mvfusenet`` command. Subcommands:
+"""The ``mvfusenet`` command. Subcommands (each has --help):
 
+    mvfusenet train   --data DIR --val DIR --out RUN (--steps N | --minutes M) [...]   (training/commands.py)
+    mvfusenet eval    --data DIR --checkpoint CKPT_OR_RUN [--json F] [--predictions F] (evaluation/commands.py)
+    mvfusenet score   --data DIR --predictions F [--json F]                            (evaluation/commands.py)
     mvfusenet bench [--config NAME] [--temporal {rv,bev,both}] [--backbone {rv,bev,both}]
                     [--strategy {sequential,one-shot}] [--all-variants] [--json]
                     [--device {auto,cpu,cuda}] [--batch-size B] [--warmup N] [--repeats N] [--threads N]
@@ -19,6 +22,8 @@ import json
 import sys
 
 from .config import CONFIGS, STRATEGIES, VIEWS, get_config
+from .evaluation import commands as evaluation_commands
+from .training import commands as training_commands
 
 __all__ = ["main"]
 
@@ -64,6 +69,9 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--repeats", type=_positive_int, default=5, help="timed runs (the median is reported)")
     b.add_argument("--threads", type=_positive_int, help="torch CPU threads (default: torch's)")
     b.add_argument("--backward", action="store_true", help="time forward + loss + backward (a training pass)")
+    b.set_defaults(func=_bench)
+    training_commands.register(sub, _positive_int, _count)
+    evaluation_commands.register(sub, _positive_int)
     return parser
 
 
@@ -111,12 +119,10 @@ def _bench(args: argparse.Namespace) -> int:
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
-        if args.command == "bench":
-            return _bench(args)
-    except ValueError as exc:
+        return args.func(args)
+    except (ValueError, OSError) as exc:  # bad input of any kind: datasets, checkpoints, files, options
         print(f"mvfusenet: error: {exc}", file=sys.stderr)
         return 2
-    return 2
 
 
 if __name__ == "__main__":

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from collections.abc import Sequence
 
 import numpy as np
@@ -21,7 +22,11 @@ class WindowDataset(torch.utils.data.Dataset):
     period); windows across a gap (a new sequence, a dropped frame) are skipped.
 
     With ``augment``, sample ``k`` of epoch ``e`` is augmented by ``random_transform`` drawn from
-    ``numpy.random.default_rng([seed, e, k])``: reproducible, and independent of worker scheduling.
+    ``numpy.random.default_rng([seed, e, k])``: reproducible, and independent of worker scheduling. The
+    key may be ``k`` (epoch ``self.epoch``) or ``(e, k)``: loader workers hold copies of the dataset, so
+    a sampler that names the epoch in the key needs no ``set_epoch`` to reach them.
+
+    The last ``2 S`` frames read are kept, so windows taken in order read each frame once.
     """
 
     def __init__(
@@ -38,6 +43,7 @@ class WindowDataset(torch.utils.data.Dataset):
         self.augment = augment
         self.seed = seed
         self.epoch = 0
+        self._recent: OrderedDict[int, FrameLike] = OrderedDict()
         s = config.num_sweeps
         # The dataset reader gives the timestamps alone; other sequences of frames are read through.
         stamps = getattr(frames, "timestamps", None)
@@ -60,10 +66,26 @@ class WindowDataset(torch.utils.data.Dataset):
     def __len__(self) -> int:
         return len(self.starts)
 
-    def __getitem__(self, k: int) -> Sample:
+    def reference_frame(self, k: int) -> int:
+        """Index (into ``frames``) of window k's reference (last) frame."""
+        return int(self.starts[k]) + self.config.num_sweeps - 1
+
+    def _frame(self, i: int) -> FrameLike:
+        recent = self._recent
+        if i in recent:
+            recent.move_to_end(i)
+            return recent[i]
+        frame = self.frames[i]
+        recent[i] = frame
+        if len(recent) > 2 * self.config.num_sweeps:
+            recent.popitem(last=False)
+        return frame
+
+    def __getitem__(self, key) -> Sample:
+        epoch, k = key if isinstance(key, tuple) else (self.epoch, key)
         start = int(self.starts[k])
-        window = [self.frames[i] for i in range(start, start + self.config.num_sweeps)]
+        window = [self._frame(i) for i in range(start, start + self.config.num_sweeps)]
         a = None
         if self.augment:
-            a = random_transform(np.random.default_rng([self.seed, self.epoch, k]), self.config.augment)
+            a = random_transform(np.random.default_rng([self.seed, int(epoch), int(k)]), self.config.augment)
         return build_sample(window, self.elevation, self.config, a)

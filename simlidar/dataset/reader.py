@@ -6,6 +6,7 @@ Nothing is unpickled: arrays are read with ``allow_pickle=False`` and the manife
 from __future__ import annotations
 
 import json
+import os
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
@@ -127,7 +128,8 @@ class Dataset(Sequence[Frame]):
             for k in range(frames):
                 shard, slot = divmod(k, per_shard)
                 self._locations.append(_Location(seq["index"], shard, slot, k))
-        self._shard = lru_cache(maxsize=4)(self._open_shard)
+        self._open_shards = lru_cache(maxsize=4)(self._open_shard)
+        self._pid = os.getpid()
         self._maps: dict[int, object] = {}
 
     # -- structure ---------------------------------------------------------------------------------------------
@@ -154,6 +156,14 @@ class Dataset(Sequence[Frame]):
         for i, loc in enumerate(self._locations):
             out[i] = float(self._shard(loc.sequence, loc.shard)[frame_member(loc.slot, "timestamp")])
         return out
+
+    def _shard(self, sequence: int, shard: int):
+        # A forked process (a DataLoader worker) must not read through its parent's open files: the two
+        # would share one file offset. It opens its own.
+        if os.getpid() != self._pid:
+            self._open_shards = lru_cache(maxsize=4)(self._open_shard)
+            self._pid = os.getpid()
+        return self._open_shards(sequence, shard)
 
     def files(self) -> dict[str, str]:
         """Every data file (relative path) with its sha256, as the manifest lists them."""

@@ -14,7 +14,7 @@ from mvfusenet.data import build_sample, collate
 from mvfusenet.decode import detect
 from mvfusenet.metrics import evaluate
 from mvfusenet.model import MVFuseNet
-from mvfusenet.train import CosineSchedule, make_optimizer, train_step
+from mvfusenet.training.step import CosineSchedule, make_optimizer, train_step
 
 MAX_STEPS = 250
 CHECK_EVERY = 25
@@ -49,7 +49,7 @@ def test_tiny_overfits_one_real_sample(real_window):
     schedule = CosineSchedule(MAX_STEPS, start_lr=3e-3, end_lr=1.5e-4)
     first = None
     for step in range(1, MAX_STEPS + 1):
-        losses = train_step(model, optimizer, batch, lr=schedule(step - 1))
+        losses = train_step(model, optimizer, batch, lr=schedule(step - 1)).losses
         first = first or {k: float(getattr(losses, k)) for k in ("classification", "box", "trajectory")}
         if step % CHECK_EVERY and step != MAX_STEPS:
             continue

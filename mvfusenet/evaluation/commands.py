@@ -1,0 +1,132 @@
+"""``mvfusenet eval`` and ``mvfusenet score``: a model's metrics on a dataset, or a predictions file's.
+
+    mvfusenet eval  --data DIR --checkpoint CKPT_OR_RUN [--json FILE] [--predictions FILE.parquet]
+                    [--device cpu|cuda] [--batch-size B] [--workers W] [--quiet]
+    mvfusenet score --data DIR --predictions FILE.parquet [--json FILE]
+
+Both print the paper's Table 2 layout; ``--json`` writes the documented JSON (docs/evaluation.md). Every
+input is checked (dataset, checkpoint, its fit to the dataset, the output paths) before any compute.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+__all__ = ["register"]
+
+
+def _output(path: str | None, flag: str) -> Path | None:
+    if path is None:
+        return None
+    p = Path(path)
+    if p.is_dir():
+        raise ValueError(f"{flag} {p}: is a directory, give a file name")
+    if not p.parent.is_dir():
+        raise ValueError(f"{flag} {p}: the directory {p.parent} does not exist")
+    return p
+
+
+def _write_json(path: Path, payload: dict) -> None:
+    from simlidar.io import atomic_write
+
+    with atomic_write(path) as f:
+        f.write((json.dumps(payload, indent=2) + "\n").encode())
+
+
+def resolve_checkpoint(path: str) -> Path:
+    """A checkpoint file, or a run directory's best.pt."""
+    p = Path(path)
+    if p.is_dir():
+        best = p / "best.pt"
+        if not best.is_file():
+            last = " (it has last.pt: pass RUN/last.pt to use the latest weights)" if (p / "last.pt").is_file() else ""
+            raise ValueError(f"--checkpoint {p}: a directory without best.pt{last}")
+        return best
+    if not p.is_file():
+        raise ValueError(f"--checkpoint {p}: no such file or run directory")
+    return p
+
+
+def _eval(args: argparse.Namespace) -> int:
+    import torch
+
+    import simlidar.dataset
+
+    from ..checkpoint import load_checkpoint, model_from
+    from ..data import WindowDataset
+    from ..metrics import evaluate
+    from .predictions import write_predictions
+    from .results import evaluation_json, format_table
+    from .runner import check_compatible, predict, predictions_header
+
+    json_out = _output(args.json, "--json")
+    pred_out = _output(args.predictions, "--predictions")
+    ckpt_path = resolve_checkpoint(args.checkpoint)
+    if args.device == "cuda" and not torch.cuda.is_available():
+        raise ValueError("--device cuda: no CUDA device is available")
+    dataset = simlidar.dataset.open(args.data)
+    ckpt = load_checkpoint(ckpt_path)
+    model = model_from(ckpt, ckpt_path)
+    check_compatible(model.config, dataset, args.data)
+    windows = WindowDataset(dataset, dataset.sensor.elevation, model.config)
+    if len(windows) == 0:
+        raise ValueError(f"{args.data}: no frame has a full window of {model.config.num_sweeps} sweeps")
+    model = model.to(args.device)
+    from tqdm import tqdm
+
+    with tqdm(total=len(windows), desc=f"evaluating {ckpt_path}", unit="frame", disable=args.quiet,
+              dynamic_ncols=True, file=sys.stderr) as bar:  # fmt: skip
+        result = predict(model, windows, batch_size=args.batch_size, workers=args.workers, device=args.device,
+                         progress=bar.update)  # fmt: skip
+    ev = evaluate(result.detections, result.ground_truth, dt=model.config.sweep_period_s)
+    name = f"{model.config.name} ({model.config.variant.temporal}/{model.config.variant.backbone}/"
+    name += f"{model.config.variant.strategy})"
+    print(format_table([(name, ev)]))
+    if pred_out is not None:
+        header = predictions_header(model, dataset, result.frames, str(ckpt_path))
+        write_predictions(pred_out, header, result.detections)
+        print(f"predictions: {pred_out}")
+    if json_out is not None:
+        _write_json(json_out, evaluation_json(ev, str(ckpt_path), model.config.name))
+        print(f"metrics: {json_out}")
+    return 0
+
+
+def _score(args: argparse.Namespace) -> int:
+    import simlidar.dataset
+
+    from .predictions import read_predictions
+    from .results import evaluation_json, format_table
+    from .scoring import score_predictions
+
+    json_out = _output(args.json, "--json")
+    dataset = simlidar.dataset.open(args.data)
+    predictions = read_predictions(args.predictions)
+    ev = score_predictions(dataset, predictions, args.predictions)
+    h = predictions.header
+    print(format_table([(h.config or Path(args.predictions).name, ev)]))
+    if json_out is not None:
+        _write_json(json_out, evaluation_json(ev, h.checkpoint, h.config))
+        print(f"metrics: {json_out}")
+    return 0
+
+
+def register(sub, positive_int) -> None:
+    e = sub.add_parser("eval", help="run a checkpoint over a dataset and score it (AP, L2)")
+    e.add_argument("--data", required=True, help="dataset directory (simlidar generate)")
+    e.add_argument("--checkpoint", required=True, help="a checkpoint, or a run directory (its best.pt)")
+    e.add_argument("--json", help="write the metrics as JSON to this file")
+    e.add_argument("--predictions", help="write every detection and forecast to this Parquet file")
+    e.add_argument("--device", default="cpu", choices=("cpu", "cuda"))
+    e.add_argument("--batch-size", type=positive_int, default=4)
+    e.add_argument("--workers", type=int, default=2, help="DataLoader worker processes (default 2)")
+    e.add_argument("--quiet", action="store_true", help="no progress bar")
+    e.set_defaults(func=_eval)
+    s = sub.add_parser("score", help="score a predictions file against a dataset's labels")
+    s.add_argument("--data", required=True, help="the dataset the predictions were made on")
+    s.add_argument("--predictions", required=True, help="a predictions file (mvfusenet eval --predictions)")
+    s.add_argument("--json", help="write the metrics as JSON to this file")
+    s.set_defaults(func=_score)
