@@ -89,8 +89,12 @@ def register(sub, positive_int, count) -> None:
     t.add_argument("--batch-size", type=positive_int, default=4, help="global batch (default 4)")
     t.add_argument("--lr", type=float, default=1e-3, help="start of each phase's cosine schedule (default 1e-3)")
     t.add_argument("--end-lr", type=float, default=2e-5, help="end of the schedule (default 2e-5)")
-    t.add_argument("--pretrain-fraction", type=float, default=20 / 26,
-                   help="share of the steps trained without RROI (default 20/26, the paper's 20 + 6 epochs)")  # fmt: skip
+    t.add_argument(
+        "--pretrain-fraction",
+        type=float,
+        default=20 / 26,
+        help="share of the steps trained without RROI (default 20/26: the paper's 20 + 6 epochs)",
+    )
     t.add_argument("--val-every", type=count, default=0, help="validate every K steps (default: per phase end)")
     t.add_argument("--val-frames", type=count, default=200, help="validation frames, evenly spaced (0: all)")
     t.add_argument("--checkpoint-every", type=positive_int, default=100, help="write last.pt every K steps")
