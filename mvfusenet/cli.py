@@ -3,6 +3,8 @@
     mvfusenet train   --data DIR --val DIR --out RUN (--steps N | --minutes M) [...]   (training/commands.py)
     mvfusenet eval    --data DIR --checkpoint CKPT_OR_RUN [--json F] [--predictions F] (evaluation/commands.py)
     mvfusenet score   --data DIR --predictions F [--json F]                            (evaluation/commands.py)
+    mvfusenet report  RUN --data DIR --out DIR [--frames N]                            (report/commands.py)
+    mvfusenet ablate  --study NAME --data DIR --val DIR --out DIR (--steps N | ...)   (studies/commands.py)
     mvfusenet bench [--config NAME] [--temporal {rv,bev,both}] [--backbone {rv,bev,both}]
                     [--strategy {sequential,one-shot}] [--all-variants] [--json]
                     [--device {auto,cpu,cuda}] [--batch-size B] [--warmup N] [--repeats N] [--threads N]
@@ -23,6 +25,8 @@ import sys
 
 from .config import CONFIGS, STRATEGIES, VIEWS, get_config
 from .evaluation import commands as evaluation_commands
+from .report import commands as report_commands
+from .studies import commands as study_commands
 from .training import commands as training_commands
 
 __all__ = ["main"]
@@ -72,6 +76,8 @@ def _parser() -> argparse.ArgumentParser:
     b.set_defaults(func=_bench)
     training_commands.register(sub, _positive_int, _count)
     evaluation_commands.register(sub, _positive_int)
+    report_commands.register(sub, _count)
+    study_commands.register(sub, _positive_int, _count)
     return parser
 
 

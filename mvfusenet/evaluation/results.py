@@ -15,7 +15,7 @@ from collections.abc import Sequence
 
 from ..metrics import Evaluation
 
-__all__ = ["evaluation_json", "format_table"]
+__all__ = ["evaluation_json", "format_table", "markdown_table"]
 
 
 def _number(value: float, scale: float = 1.0) -> float | None:
@@ -78,4 +78,29 @@ def format_table(rows: Sequence[tuple[str, Evaluation]], baseline: bool = True) 
         for s, m in first.classes.items()
     )
     lines.append(f"{first.frames} frames; {counts} (first row)")
+    return "\n".join(lines)
+
+
+def markdown_table(rows: Sequence[tuple[str, Evaluation]], baseline: bool = True) -> str:
+    """Table 2's layout as a markdown table (one row per named evaluation, constant velocity beneath)."""
+    if not rows:
+        return ""
+    first = rows[0][1]
+    head = ["model"]
+    for semantic, m in first.classes.items():
+        name = semantic.name.lower()
+        head += [f"{name} AP@{t:g}" for t in m.ap] + [f"{name} L2 {h:g} s (cm)" for h in m.l2]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+
+    def fmt(v: float) -> str:
+        return "-" if v is None or math.isnan(v) else f"{v:.1f}"
+
+    for name, ev in rows:
+        cells, cv = [name], ["constant velocity"]
+        for m in ev.classes.values():
+            cells += [fmt(v) for v in m.ap.values()] + [fmt(v * 100) for v in m.l2.values()]
+            cv += ["" for _ in m.ap] + [fmt(v * 100) for v in m.l2_constant_velocity.values()]
+        lines.append("| " + " | ".join(cells) + " |")
+        if baseline:
+            lines.append("| " + " | ".join(cv) + " |")
     return "\n".join(lines)

@@ -18,7 +18,7 @@ from pathlib import Path
 
 from ..config import CONFIGS, STRATEGIES, VIEWS
 
-__all__ = ["options_from_args", "register"]
+__all__ = ["add_training_arguments", "options_from_args", "register"]
 
 
 def options_from_args(args: argparse.Namespace):
@@ -29,9 +29,9 @@ def options_from_args(args: argparse.Namespace):
         val=Path(args.val),
         out=Path(args.out),
         config=args.config,
-        temporal=args.temporal,
-        backbone=args.backbone,
-        strategy=args.strategy,
+        temporal=getattr(args, "temporal", None),
+        backbone=getattr(args, "backbone", None),
+        strategy=getattr(args, "strategy", None),
         rroi=not args.no_rroi,
         steps=args.steps,
         minutes=args.minutes,
@@ -73,8 +73,8 @@ def _train(args: argparse.Namespace) -> int:
     return 0
 
 
-def register(sub, positive_int, count) -> None:
-    t = sub.add_parser("train", help="train a model on datasets (the paper's recipe, resumable, DDP)")
+def add_training_arguments(t: argparse.ArgumentParser, positive_int, count, variant: bool = True) -> None:
+    """The options of ``TrainOptions`` (without the variant's when ``variant`` is False: ``ablate``)."""
     t.add_argument("--data", action="append", required=True, help="training dataset directory (repeatable)")
     t.add_argument("--val", required=True, help="validation dataset directory (another seed)")
     t.add_argument("--out", required=True, help="run directory: checkpoints, metrics.csv, tensorboard/")
@@ -82,9 +82,10 @@ def register(sub, positive_int, count) -> None:
     budget.add_argument("--steps", type=positive_int, help="train this many steps")
     budget.add_argument("--minutes", type=float, help="train for about this many minutes (steps fixed after a probe)")
     t.add_argument("--config", default="small", choices=sorted(CONFIGS), help="configuration (default small)")
-    t.add_argument("--temporal", choices=VIEWS, help="views of the temporal fusion (default: the config's)")
-    t.add_argument("--backbone", choices=VIEWS, help="views of the backbone (default: the config's)")
-    t.add_argument("--strategy", choices=STRATEGIES, help="temporal fusion strategy (default: the config's)")
+    if variant:
+        t.add_argument("--temporal", choices=VIEWS, help="views of the temporal fusion (default: the config's)")
+        t.add_argument("--backbone", choices=VIEWS, help="views of the backbone (default: the config's)")
+        t.add_argument("--strategy", choices=STRATEGIES, help="temporal fusion strategy (default: the config's)")
     t.add_argument("--no-rroi", action="store_true", help="one phase without the rotated ROI (no warm start)")
     t.add_argument("--batch-size", type=positive_int, default=4, help="global batch (default 4)")
     t.add_argument("--lr", type=float, default=1e-3, help="start of each phase's cosine schedule (default 1e-3)")
@@ -107,4 +108,9 @@ def register(sub, positive_int, count) -> None:
     t.add_argument("--cache", help="frame cache directory (default $MVFUSENET_CACHE or ~/.cache/mvfusenet/frames)")
     t.add_argument("--threads", type=positive_int, help="torch CPU threads (default: torch's)")
     t.add_argument("--quiet", action="store_true", help="no progress bars")
+
+
+def register(sub, positive_int, count) -> None:
+    t = sub.add_parser("train", help="train a model on datasets (the paper's recipe, resumable, DDP)")
+    add_training_arguments(t, positive_int, count)
     t.set_defaults(func=_train)

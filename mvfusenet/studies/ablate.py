@@ -1,0 +1,145 @@
+"""``mvfusenet ablate``: one of the paper's three studies, trained and evaluated on synthetic data.
+
+    temporal-views  Table 2: temporal fusion in RV / BEV / both (BEV backbone, sequential)
+    backbone-views  Table 3: backbone in RV / BEV / both (both-view temporal fusion, sequential)
+    strategy        Table 4: one-shot / sequential fusion (both views everywhere)
+
+Each variant (at matched parameter counts, ``model.architecture``) is trained with the same options and
+budget into ``OUT/<variant>/`` (a normal run directory: rerunning the command resumes an unfinished
+one and skips a finished one), then its best.pt is evaluated on every frame of ``val``. Written:
+
+    OUT/table.md    the paper's layout, one row per variant, with parameter counts and steps trained
+    OUT/results.json  {"study", "config", "budget", "variants": [{"variant", "label", "params", "steps",
+                    "run", "metrics": <the eval JSON>}]}
+    OUT/study.png   AP per class and threshold, and L2 at 3 s, per variant
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..config import Variant
+from ..model.variants import STUDIES
+
+__all__ = ["STUDY_NAMES", "StudyRow", "run_study", "study_rows"]
+
+# command-line study name -> (model.variants.STUDIES key, label of each variant, the paper's table)
+STUDY_NAMES: dict[str, tuple[str, Callable[[Variant], str], str]] = {
+    "temporal-views": ("temporal", lambda v: v.temporal.upper().replace("BOTH", "Both"), "Table 2"),
+    "backbone-views": ("backbone", lambda v: v.backbone.upper().replace("BOTH", "Both"), "Table 3"),
+    "strategy": ("strategy", lambda v: {"sequential": "Sequential", "one-shot": "One Shot"}[v.strategy], "Table 4"),
+}
+
+
+@dataclass(frozen=True)
+class StudyRow:
+    """One trained and evaluated variant."""
+
+    variant: Variant
+    label: str
+    params: int
+    steps: int
+    run: Path
+    evaluation: object  # metrics.Evaluation
+
+
+def study_rows(study: str) -> list[tuple[Variant, str]]:
+    """The variants of a study with their table labels, in the paper's row order."""
+    if study not in STUDY_NAMES:
+        raise ValueError(f"unknown study {study!r}; known: {', '.join(STUDY_NAMES)}")
+    key, label, _ = STUDY_NAMES[study]
+    variants = STUDIES[key]
+    if key == "strategy":  # the paper lists one-shot first
+        variants = tuple(reversed(variants))
+    return [(v, label(v)) for v in variants]
+
+
+def _slug(v: Variant) -> str:
+    return f"temporal-{v.temporal}_backbone-{v.backbone}_{v.strategy}"
+
+
+def run_study(study: str, base, out: str | Path, workers: int = 2) -> list[StudyRow]:
+    """Train and evaluate every variant of ``study`` with ``base`` (a ``TrainOptions`` whose ``out`` is
+    ignored), then write OUT's table, JSON and plot."""
+    import simlidar.dataset
+
+    from ..checkpoint import load_checkpoint, model_from
+    from ..data import WindowDataset
+    from ..evaluation.results import evaluation_json
+    from ..evaluation.runner import predict
+    from ..metrics import evaluate
+    from ..model.variants import count_parameters
+    from ..training.loop import train
+
+    out = Path(out)
+    rows = study_rows(study)
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"--out {out}: exists and is not a directory")
+    val = simlidar.dataset.open(base.val)
+    done: list[StudyRow] = []
+    for variant, label in rows:
+        run = out / _slug(variant)
+        opts = dataclasses.replace(
+            base, out=run, temporal=variant.temporal, backbone=variant.backbone, strategy=variant.strategy,
+            resume=(run / "last.pt").is_file(),
+        )  # fmt: skip
+        finished = _finished(run)
+        if not finished:
+            summary = train(opts)
+            if summary.interrupted:
+                raise KeyboardInterrupt(f"{label} stopped at step {summary.step}; rerun the command to resume")
+        ckpt_path = run / "best.pt" if (run / "best.pt").is_file() else run / "last.pt"
+        ckpt = load_checkpoint(ckpt_path)
+        model = model_from(ckpt, ckpt_path).to(base.device)
+        windows = WindowDataset(val, val.sensor.elevation, model.config)
+        result = predict(model, windows, workers=workers, device=base.device)
+        ev = evaluate(result.detections, result.ground_truth, dt=model.config.sweep_period_s)
+        steps = int(load_checkpoint(run / "last.pt").step)
+        done.append(StudyRow(variant, label, count_parameters(model), steps, run, ev))
+        _write(study, base, out, done, evaluation_json)
+    return done
+
+
+def _finished(run: Path) -> bool:
+    from ..checkpoint import load_checkpoint
+
+    last = run / "last.pt"
+    if not last.is_file():
+        return False
+    ckpt = load_checkpoint(last)
+    return ckpt.step >= int(ckpt.extra["plan"]["total_steps"])
+
+
+def _write(study: str, base, out: Path, rows: list[StudyRow], evaluation_json) -> None:
+    from simlidar.io import atomic_write
+
+    from .tables import study_markdown, study_plot
+
+    budget = {"steps": base.steps} if base.steps is not None else {"minutes": base.minutes}
+    payload = {
+        "study": study,
+        "config": base.config,
+        "budget": budget,
+        "batch_size": base.batch_size,
+        "variants": [
+            {
+                "variant": dataclasses.asdict(r.variant),
+                "label": r.label,
+                "params": r.params,
+                "steps": r.steps,
+                "run": str(r.run),
+                "metrics": evaluation_json(r.evaluation, str(r.run), base.config),
+            }
+            for r in rows
+        ],
+    }
+    with atomic_write(out / "results.json") as f:
+        f.write((json.dumps(payload, indent=2) + "\n").encode())
+    _, _, table = STUDY_NAMES[study]
+    with atomic_write(out / "table.md") as f:
+        f.write(study_markdown(study, table, base, rows).encode())
+    study_plot(rows, out / "study.png", f"{study} ({base.config}, {budget})")
