@@ -50,6 +50,7 @@ def options_from_args(args: argparse.Namespace):
         resume=args.resume,
         cache=Path(args.cache) if args.cache else None,
         threads=args.threads,
+        stop_after=args.stop_after,
         quiet=args.quiet,
     )
 
@@ -62,9 +63,10 @@ def _train(args: argparse.Namespace) -> int:
         return 0
     run = summary.run
     if summary.interrupted:
-        print(f"stopped at step {summary.step} of {summary.total_steps}; continue with the same command and --resume",
-              file=sys.stderr)  # fmt: skip
-        return 130
+        asked = args.stop_after is not None and summary.step >= args.stop_after
+        print(f"stopped at step {summary.step} of {summary.total_steps}{' as asked' if asked else ''}: {run}/last.pt; "
+              "continue with the same command and --resume", file=sys.stderr)  # fmt: skip
+        return 0 if asked else 130
     best = summary.best
     print(f"trained {summary.step} steps: {run}/last.pt")
     if best is not None:
@@ -105,6 +107,7 @@ def add_training_arguments(t: argparse.ArgumentParser, positive_int, count, vari
     t.add_argument("--compile", action="store_true", help="torch.compile the model's dense stages")
     t.add_argument("--seed", type=int, default=0, help="initialisation, data order, augmentation (default 0)")
     t.add_argument("--resume", action="store_true", help="continue RUN from its last.pt")
+    t.add_argument("--stop-after", type=positive_int, help="stop (saving last.pt) after this step; --resume later")
     t.add_argument("--cache", help="frame cache directory (default $MVFUSENET_CACHE or ~/.cache/mvfusenet/frames)")
     t.add_argument("--threads", type=positive_int, help="torch CPU threads (default: torch's)")
     t.add_argument("--quiet", action="store_true", help="no progress bars")

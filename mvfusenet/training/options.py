@@ -13,7 +13,9 @@ from .step import PRECISIONS
 __all__ = ["RESUMABLE_CHANGES", "TrainOptions"]
 
 # Options a resumed run may change without changing what it computes.
-RESUMABLE_CHANGES = frozenset({"resume", "stop_after", "workers", "quiet", "cache", "threads", "device", "compile"})
+RESUMABLE_CHANGES = frozenset(
+    {"resume", "stop_after", "workers", "quiet", "cache", "threads", "device", "compile", "out", "checkpoint_every"}
+)
 
 
 @dataclass(frozen=True)

@@ -97,3 +97,43 @@ def test_nms_suppression_is_by_kept_boxes_only():
     # b overlaps a (suppressed); c overlaps only b: c must survive, since b was not kept.
     boxes = np.array([[0.0, 0, 2, 2, 0], [1.2, 0, 2, 2, 0], [2.4, 0, 2, 2, 0]])
     assert nms_rotated(boxes, np.array([0.9, 0.8, 0.7]), 0.2).tolist() == [0, 2]
+
+
+def _clip_area(a: np.ndarray, b: np.ndarray) -> float:
+    """Area of the intersection of two convex CCW polygons by Sutherland-Hodgman clipping (plain Python)."""
+    poly = [tuple(p) for p in a]
+    for k in range(len(b)):
+        (x1, y1), (x2, y2) = b[k], b[(k + 1) % len(b)]
+
+        def side(p):
+            return (x2 - x1) * (p[1] - y1) - (y2 - y1) * (p[0] - x1)
+
+        out = []
+        for j in range(len(poly)):
+            p, q = poly[j], poly[(j + 1) % len(poly)]
+            sp, sq = side(p), side(q)
+            if sp >= 0:
+                out.append(p)
+            if (sp >= 0) != (sq >= 0):
+                t = sp / (sp - sq)
+                out.append((p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])))
+        poly = out
+        if not poly:
+            return 0.0
+    return 0.5 * abs(sum(poly[i][0] * poly[i - 1][1] - poly[i - 1][0] * poly[i][1] for i in range(len(poly))))
+
+
+def test_iou_equals_polygon_clipping_reference():
+    rng = np.random.default_rng(3)
+    n = 400
+    a = np.column_stack([rng.uniform(-2, 2, (n, 2)), rng.uniform(0.3, 5, (n, 2)), rng.uniform(-4, 4, n)])
+    b = np.column_stack([rng.uniform(-2, 2, (n, 2)), rng.uniform(0.3, 5, (n, 2)), rng.uniform(-4, 4, n)])
+    b[:50] = a[:50] + np.array([0.0, 0.0, 0.0, 0.0, 1e-3])  # nearly identical pairs
+    b[50:80, 4] = a[50:80, 4]  # parallel pairs (collinear edges)
+    ca, cb = bev_box_corners(a), bev_box_corners(b)
+    ref = []
+    for k in range(n):
+        inter = _clip_area(ca[k], cb[k])
+        ref.append(inter / (a[k, 2] * a[k, 3] + b[k, 2] * b[k, 3] - inter))
+    np.testing.assert_allclose(paired_iou_bev(a, b), ref, atol=1e-9)
+    assert np.mean(np.asarray(ref) > 0) > 0.5  # most pairs do overlap: the test is not all zeros

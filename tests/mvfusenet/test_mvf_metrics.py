@@ -94,3 +94,61 @@ def test_l2_at_horizons_uses_valid_waypoints_of_true_positives():
     # A false positive adds no L2; no ground truth gives NaN AP.
     m = evaluate([d], [gt_frame(np.zeros((0, 5)), [])]).classes[Semantic.VEHICLE]
     assert math.isnan(m.ap[0.5]) and math.isnan(m.l2[1.0])
+
+
+def _random_frames(rng, n_frames: int):
+    """Ground truth of crowded frames, and noisy predictions of it with false positives and misses."""
+    dets, gts = [], []
+    for _ in range(n_frames):
+        n = int(rng.integers(0, 12))
+        cls = rng.choice([V, P, B], n)
+        size = np.where(cls[:, None] == V, [4.5, 1.9], [0.7, 0.7]) * rng.uniform(0.8, 1.2, (n, 2))
+        boxes = np.column_stack([rng.uniform(-8, 8, (n, 2)), size, rng.uniform(-3, 3, n)])
+        g = gt_frame(boxes, cls)
+        keep = rng.random(n) < 0.8
+        noisy = boxes[keep] + rng.normal(0, [0.4, 0.4, 0.1, 0.05, 0.1], (keep.sum(), 5))
+        noisy[:, 2:4] = np.abs(noisy[:, 2:4]) + 0.1
+        m = int(rng.integers(0, 5))  # false positives, often near true objects
+        extra = np.column_stack([rng.uniform(-8, 8, (m, 2)), rng.uniform(0.5, 4, (m, 2)), rng.uniform(-3, 3, m)])
+        pb = np.vstack([noisy, extra])
+        pc = np.concatenate([cls[keep], rng.choice([V, P, B], m)]).astype(np.uint8)
+        scores = np.round(rng.random(len(pb)), 2)  # ties on purpose
+        d = FrameDetections(pb, pc, scores, np.repeat(pb[:, None, :2], 30, axis=1),
+                            np.full((len(pb), 30, 2), 0.1, np.float32), np.zeros(len(pb)))  # fmt: skip
+        dets.append(d)
+        gts.append(g)
+    return dets, gts
+
+
+def _reference(dets, gts, cls, thr):
+    """The definition, frame by frame: match_frame, then AP of the pooled predictions."""
+    scores, tps, num_gt = [], [], 0
+    for d, g in zip(dets, gts, strict=True):
+        pm, gm = d.classes == cls, g.classes == cls
+        matched = match_frame(d.boxes[pm], d.scores[pm], g.boxes[gm], thr)
+        scores.append(d.scores[pm])
+        tps.append(matched >= 0)
+        num_gt += int(gm.sum())
+    return 100.0 * average_precision(np.concatenate(scores), np.concatenate(tps), num_gt)
+
+
+def test_vectorised_evaluation_equals_the_per_frame_definition():
+    rng = np.random.default_rng(11)
+    dets, gts = _random_frames(rng, 300)
+    ev = evaluate(dets, gts)
+    for cls, m in ev.classes.items():
+        for thr, ap in m.ap.items():
+            assert ap == pytest.approx(_reference(dets, gts, int(cls), thr), abs=1e-9), (cls, thr)
+        assert 0 < m.num_tp < m.num_pred
+
+
+def test_constant_velocity_baseline_and_mean_ap():
+    # One vehicle at 10 m/s along x: the true future is x + 10 t; a detection 0.5 m off laterally.
+    g = gt_frame([[0, 0, 4.5, 1.9, 0]], [V])
+    g = GroundTruth(g.boxes, g.classes, np.arange(1, 31)[None, :, None] * np.array([1.0, 0.0]),
+                    g.future_valid, g.track_ids, velocity=np.array([[10.0, 0.0]]))  # fmt: skip
+    d = as_detections(gt_frame([[0, 0.5, 4.5, 1.9, 0]], [V]))
+    m = evaluate([d], [g]).classes[Semantic.VEHICLE]
+    assert m.l2_constant_velocity == pytest.approx({0.0: 0.5, 1.0: 0.5, 3.0: 0.5})
+    # IoU (1.4 x 4.5) / (2 x 8.55 - 6.3) = 0.58: AP 100 at 0.5 and 0 at 0.7; only vehicles have ground truth
+    assert evaluate([d], [g]).mean_ap() == pytest.approx(50.0)
