@@ -104,14 +104,11 @@ def _clip_area(a: np.ndarray, b: np.ndarray) -> float:
     poly = [tuple(p) for p in a]
     for k in range(len(b)):
         (x1, y1), (x2, y2) = b[k], b[(k + 1) % len(b)]
-
-        def side(p):
-            return (x2 - x1) * (p[1] - y1) - (y2 - y1) * (p[0] - x1)
-
         out = []
         for j in range(len(poly)):
             p, q = poly[j], poly[(j + 1) % len(poly)]
-            sp, sq = side(p), side(q)
+            sp = (x2 - x1) * (p[1] - y1) - (y2 - y1) * (p[0] - x1)
+            sq = (x2 - x1) * (q[1] - y1) - (y2 - y1) * (q[0] - x1)
             if sp >= 0:
                 out.append(p)
             if (sp >= 0) != (sq >= 0):

@@ -95,8 +95,10 @@ def _cli(*args, env=None) -> subprocess.CompletedProcess:
 
 
 def _train_args(sensor_dataset, ideal_dataset, out, cache, *more) -> list[str]:
-    return ["train", "--data", str(sensor_dataset), "--val", str(ideal_dataset), "--out", str(out), "--config", "tiny",
-            "--batch-size", "2", "--val-frames", "4", "--cache", str(cache), "--quiet", "--threads", "1", *more]  # fmt: skip
+    return [
+        "train", "--data", str(sensor_dataset), "--val", str(ideal_dataset), "--out", str(out), "--config", "tiny",
+        "--batch-size", "2", "--val-frames", "4", "--cache", str(cache), "--quiet", "--threads", "1", *more,
+    ]  # fmt: skip
 
 
 def test_ddp_on_two_cpu_processes_then_resumed_on_one(sensor_dataset, ideal_dataset, cache, tmp_path):
