@@ -20,35 +20,17 @@ temporal fusion". As rules:
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass
 
 import torch
 
 from ..config import POINT_FEATURES, MVFuseNetConfig, UNetSpec
+from .backbone import Backbone
+from .layout import Architecture
 
 __all__ = ["Architecture", "resolve"]
 
 
-@dataclass(frozen=True)
-class Architecture:
-    """Resolved layout.
-
-    rv_convs / bev_convs: convs of each per-sweep temporal network (sequential), or of the one per-view
-    network (one-shot); 0 where the view takes no part in temporal fusion.
-    rv_unet / bev_unet: the backbone U-Nets, None where the view is not in the backbone.
-    bev_context_convs: BEV convs before the detector when there is no BEV U-Net, else 0.
-    """
-
-    rv_convs: int
-    bev_convs: int
-    rv_unet: UNetSpec | None
-    bev_unet: UNetSpec | None
-    bev_context_convs: int
-
-
 def _backbone_parameters(config: MVFuseNetConfig, arch: Architecture) -> int:
-    from .backbone import Backbone  # the backbone module imports this one
-
     v = config.variant
     rv_channels = config.fusion.rv.channels if v.temporal_rv else len(POINT_FEATURES)
     bev_channels = config.fusion.bev.channels if v.temporal_bev else 0

@@ -19,9 +19,9 @@ from torch import nn
 
 from ..config import MVFuseNetConfig
 from ..projection import RVToBEV
-from .architecture import Architecture
 from .fusion import FusionOutput
 from .layers import AsymmetricUNet, ConvBNReLU, conv_stack
+from .layout import Architecture
 
 __all__ = ["Backbone", "BackboneOutput"]
 

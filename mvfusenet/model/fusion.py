@@ -27,8 +27,8 @@ from torch import nn
 from ..config import POINT_FEATURES, MVFuseNetConfig
 from ..data.sample import ModelInputs
 from ..projection import RVToBEV, warp_rv
-from .architecture import Architecture
 from .layers import conv_stack
+from .layout import Architecture
 
 __all__ = ["FusionOutput", "OneShotFusion", "SequentialFusion", "rigid_inverse"]
 

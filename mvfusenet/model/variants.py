@@ -16,6 +16,7 @@ from torch import nn
 
 from ..config import MVFuseNetConfig, Variant
 from ..data.synthetic import uniform_elevation
+from .mvfusenet import MVFuseNet
 
 __all__ = ["STUDIES", "count_parameters", "parameter_counts", "study_variants"]
 
@@ -41,8 +42,6 @@ def count_parameters(model: nn.Module) -> int:
 
 def parameter_counts(config: MVFuseNetConfig, variants: tuple[Variant, ...] | None = None) -> dict[Variant, int]:
     """Parameter count of each variant of ``config`` (default: every study variant, with the config's rroi)."""
-    from .mvfusenet import MVFuseNet
-
     variants = variants if variants is not None else study_variants()
     elevation = np.asarray(uniform_elevation(config.rv.height))
     out = {}

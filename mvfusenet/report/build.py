@@ -15,6 +15,17 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+import simlidar.dataset
+from simlidar.io import atomic_write
+
+from ..checkpoint import load_checkpoint, model_from
+from ..data import WindowDataset
+from ..evaluation.results import evaluation_json, markdown_table
+from ..evaluation.runner import check_compatible, evenly_spaced, predict
+from ..metrics import evaluate
+from ..training.metrics_log import read_metrics
+from .figures import plot_bev_frame, plot_learning_curves
+
 __all__ = ["ReportPaths", "write_report"]
 
 
@@ -36,16 +47,6 @@ def write_report(
     progress: Callable[[int], None] | None = None,
 ) -> ReportPaths:
     """Evaluate RUN's best.pt (else last.pt) on ``data`` and write the report under ``out``."""
-    import simlidar.dataset
-    from simlidar.io import atomic_write
-
-    from ..checkpoint import load_checkpoint, model_from
-    from ..data import WindowDataset
-    from ..evaluation.results import evaluation_json, markdown_table
-    from ..evaluation.runner import check_compatible, evenly_spaced, predict
-    from ..metrics import evaluate
-    from ..training.metrics_log import read_metrics
-    from .figures import plot_bev_frame, plot_learning_curves
 
     run, out = Path(run), Path(out)
     if not run.is_dir():

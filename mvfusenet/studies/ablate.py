@@ -22,8 +22,18 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+import simlidar.dataset
+from simlidar.io import atomic_write
+
+from ..checkpoint import load_checkpoint, model_from
 from ..config import Variant
-from ..model.variants import STUDIES
+from ..data import WindowDataset
+from ..evaluation.results import evaluation_json
+from ..evaluation.runner import predict
+from ..metrics import evaluate
+from ..model.variants import STUDIES, count_parameters
+from ..training.loop import train
+from .tables import study_markdown, study_plot
 
 __all__ = ["STUDY_NAMES", "StudyRow", "run_study", "study_rows"]
 
@@ -65,15 +75,6 @@ def _slug(v: Variant) -> str:
 def run_study(study: str, base, out: str | Path, workers: int = 2) -> list[StudyRow]:
     """Train and evaluate every variant of ``study`` with ``base`` (a ``TrainOptions`` whose ``out`` is
     ignored), then write OUT's table, JSON and plot."""
-    import simlidar.dataset
-
-    from ..checkpoint import load_checkpoint, model_from
-    from ..data import WindowDataset
-    from ..evaluation.results import evaluation_json
-    from ..evaluation.runner import predict
-    from ..metrics import evaluate
-    from ..model.variants import count_parameters
-    from ..training.loop import train
 
     out = Path(out)
     rows = study_rows(study)
@@ -100,12 +101,11 @@ def run_study(study: str, base, out: str | Path, workers: int = 2) -> list[Study
         ev = evaluate(result.detections, result.ground_truth, dt=model.config.sweep_period_s)
         steps = int(load_checkpoint(run / "last.pt").step)
         done.append(StudyRow(variant, label, count_parameters(model), steps, run, ev))
-        _write(study, base, out, done, evaluation_json)
+        _write(study, base, out, done)
     return done
 
 
 def _finished(run: Path) -> bool:
-    from ..checkpoint import load_checkpoint
 
     last = run / "last.pt"
     if not last.is_file():
@@ -114,10 +114,7 @@ def _finished(run: Path) -> bool:
     return ckpt.step >= int(ckpt.extra["plan"]["total_steps"])
 
 
-def _write(study: str, base, out: Path, rows: list[StudyRow], evaluation_json) -> None:
-    from simlidar.io import atomic_write
-
-    from .tables import study_markdown, study_plot
+def _write(study: str, base, out: Path, rows: list[StudyRow]) -> None:
 
     budget = {"steps": base.steps} if base.steps is not None else {"minutes": base.minutes}
     payload = {
