@@ -306,9 +306,6 @@ class TrajectorySpec:
     rroi_cells:     samples per side of the ROI (bilinear, from the backbone output).
     rroi_channels:  1x1-conv reduction of the backbone features before sampling.
     rroi_convs:     stride-2 Conv 3x3 layers on the ROI before its MLP.
-    unit_speed:     per detection class (m/s): the heads predict waypoint t in units of unit_speed x t
-                    (and its Laplace scale relative to that), so every output starts at the scale of
-                    its target.
     """
 
     horizon: int = 30
@@ -317,13 +314,10 @@ class TrajectorySpec:
     rroi_cells: int = 30
     rroi_channels: int = 32
     rroi_convs: int = 3
-    unit_speed: tuple[float, ...] = (10.0, 1.5, 5.0)
 
     def __post_init__(self) -> None:
         for name in ("horizon", "hidden", "rroi_m", "rroi_cells", "rroi_channels"):
             _positive(f"trajectory.{name}", getattr(self, name))
-        if len(self.unit_speed) != len(DETECTION_CLASSES) or min(self.unit_speed) <= 0:
-            raise ValueError(f"trajectory.unit_speed needs one positive speed per class ({len(DETECTION_CLASSES)})")
         if self.rroi_convs < 0:
             raise ValueError("trajectory.rroi_convs must be non-negative")
 
@@ -472,8 +466,6 @@ class MVFuseNetConfig:
         backbone = d["backbone"]
         decode = dict(d["decode"])
         decode["nms_iou"] = tuple(decode["nms_iou"])
-        trajectory = dict(d["trajectory"])
-        trajectory["unit_speed"] = tuple(trajectory["unit_speed"])
         return cls(
             name=d["name"],
             rv=RVSpec(**d["rv"]),
@@ -491,7 +483,7 @@ class MVFuseNetConfig:
                 rv_only_convs=backbone["rv_only_convs"],
             ),
             head=HeadSpec(**d["head"]),
-            trajectory=TrajectorySpec(**trajectory),
+            trajectory=TrajectorySpec(**d["trajectory"]),
             loss=LossSpec(**d["loss"]),
             decode=DecodeSpec(**decode),
             augment=AugmentSpec(**d["augment"]),

@@ -1,14 +1,36 @@
 #!/usr/bin/env bash
-# Set up .venv, then the main job on the embedded default scenario (urban-grid): generate a small
-# labelled dataset, validate it, render one frame and describe the dataset.
-#   OUT=out/mine FRAMES=300 bash tools/quickstart.sh
+# The main job on the embedded default scenario (urban-grid), from a fresh machine: set up .venv,
+# generate a training split and a validation split (other seeds), train MVFuseNet's `small` config for
+# a bounded time, evaluate it on the validation split and write the report.
+#
+#   bash tools/quickstart.sh
+#   OUT=out/mine MINUTES=30 TRAIN_FRAMES=2400 bash tools/quickstart.sh
+#
+# Rerunning it reuses what is there: generation and training resume, evaluation and report are redone.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
-OUT=${OUT:-out/urban-grid}
-FRAMES=${FRAMES:-100}
-.venv/bin/simlidar generate --out "$OUT" --frames "$FRAMES" --frames-per-sequence $(( (FRAMES + 1) / 2 )) --workers 2
-.venv/bin/simlidar validate "$OUT"
-.venv/bin/simlidar render "$OUT" --frame $(( FRAMES / 2 )) --out "$OUT/frame.png"
-.venv/bin/simlidar info "$OUT"
-echo "A picture of frame $(( FRAMES / 2 )): $OUT/frame.png"
+OUT=${OUT:-out/quickstart}
+MINUTES=${MINUTES:-9}
+TRAIN_FRAMES=${TRAIN_FRAMES:-800}
+VAL_FRAMES=${VAL_FRAMES:-200}
+PRECISION=${PRECISION:-}
+bin=.venv/bin
+
+# Training and validation come from different seeds: other traffic, other pedestrians, other places.
+$bin/simlidar generate --out "$OUT/train" --frames "$TRAIN_FRAMES" --frames-per-sequence 200 --seed 1 --workers 2
+$bin/simlidar generate --out "$OUT/val" --frames "$VAL_FRAMES" --frames-per-sequence 100 --seed 1001 --workers 2
+
+resume=()
+[ -f "$OUT/run/last.pt" ] && resume=(--resume)
+precision=()
+[ -n "$PRECISION" ] && precision=(--precision "$PRECISION")
+$bin/mvfusenet train --data "$OUT/train" --val "$OUT/val" --out "$OUT/run" --config small \
+  --minutes "$MINUTES" --cache "$OUT/cache" "${precision[@]}" "${resume[@]}"
+$bin/mvfusenet eval --data "$OUT/val" --checkpoint "$OUT/run" --json "$OUT/metrics.json" \
+  --predictions "$OUT/predictions.parquet"
+$bin/mvfusenet report "$OUT/run" --data "$OUT/val" --out "$OUT/report" --predictions "$OUT/predictions.parquet"
+echo
+echo "run:         $OUT/run  (checkpoints, metrics.csv, tensorboard/)"
+echo "metrics:     $OUT/metrics.json  (predictions: $OUT/predictions.parquet)"
+echo "report:      $OUT/report/report.md"

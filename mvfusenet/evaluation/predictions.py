@@ -128,6 +128,24 @@ class Predictions:
     def __len__(self) -> int:
         return len(self.frame)
 
+    def frame_detections(self) -> list[FrameDetections]:
+        """The detections of each header frame, in header order (FrameDetections with BEV boxes)."""
+        order = np.argsort(self.frame, kind="stable")
+        frames = np.asarray(self.header.frames, dtype=np.int64)
+        bounds = np.searchsorted(self.frame[order], np.r_[frames, np.iinfo(np.int64).max], side="left")
+        out = []
+        for k in range(len(frames)):
+            i = order[bounds[k] : bounds[k + 1]]
+            b = self.boxes[i]
+            out.append(
+                FrameDetections(
+                    boxes=b[:, [0, 1, 3, 4, 6]], classes=self.classes[i], scores=self.scores[i],
+                    waypoints=self.waypoints[i], waypoint_scales=self.waypoint_scales[i], scale_yaw=self.scale_yaw[i],
+                    z=b[:, 2], height=b[:, 5],
+                )
+            )  # fmt: skip
+        return out
+
 
 def _schema(horizon: int):
     import pyarrow as pa

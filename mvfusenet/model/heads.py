@@ -180,13 +180,6 @@ class TrajectoryHeads(nn.Module):
             else CellTrajectoryHead(in_channels, spec)
             for rroi in self.rroi_class
         )
-        # Each head's outputs are in units of its class's distance at ``unit_speed``: waypoint t (at
-        # (t + 1) dt) is raw x unit; its log scale is raw + log unit. Targets of tens of metres then start
-        # at the same O(1) scale as every other output, within reach of Adam's per-parameter steps.
-        times = (torch.arange(spec.horizon, dtype=torch.float32) + 1) * config.sweep_period_s
-        self.register_buffer(
-            "unit", torch.tensor(spec.unit_speed, dtype=torch.float32)[:, None] * times, persistent=False
-        )
 
     def forward(self, features: torch.Tensor, queries: ActorQueries) -> TrajectoryOutput:
         m, t = len(queries), self.horizon
@@ -199,10 +192,9 @@ class TrajectoryHeads(nn.Module):
             raw = raw.index_copy(0, idx, head(features, queries.select(idx)))
             if self.rroi_class[k]:
                 frame_yaw = frame_yaw.index_copy(0, idx, queries.yaw[idx].to(features.dtype))
-        unit = self.unit.to(features.dtype)[queries.class_index][..., None]  # (M, T, 1)
         return TrajectoryOutput(
-            offset=raw[..., :2] * unit,
-            log_scale=raw[..., 2:] + torch.log(unit),
+            offset=raw[..., :2],
+            log_scale=raw[..., 2:],
             frame_yaw=frame_yaw,
             origin=queries.centre.to(features.dtype),
         )

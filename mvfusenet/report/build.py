@@ -20,8 +20,10 @@ from simlidar.io import atomic_write
 
 from ..checkpoint import load_checkpoint, model_from
 from ..data import WindowDataset
+from ..evaluation.predictions import read_predictions
 from ..evaluation.results import evaluation_json, markdown_table
-from ..evaluation.runner import check_compatible, evenly_spaced, predict
+from ..evaluation.runner import ModelPredictions, check_compatible, evenly_spaced, predict
+from ..evaluation.scoring import dataset_ground_truth, manifest_sha256
 from ..metrics import evaluate
 from ..training.metrics_log import read_metrics
 from .figures import plot_bev_frame, plot_learning_curves
@@ -45,8 +47,12 @@ def write_report(
     workers: int = 2,
     device: str = "cpu",
     progress: Callable[[int], None] | None = None,
+    predictions: str | Path | None = None,
 ) -> ReportPaths:
-    """Evaluate RUN's best.pt (else last.pt) on ``data`` and write the report under ``out``."""
+    """Evaluate RUN's best.pt (else last.pt) on ``data`` and write the report under ``out``.
+
+    ``predictions``: a predictions file ``mvfusenet eval --predictions`` made of that checkpoint on
+    ``data``; its detections are used instead of running the model again."""
 
     run, out = Path(run), Path(out)
     if not run.is_dir():
@@ -68,9 +74,19 @@ def write_report(
         raise ValueError(f"{data}: no frame has a full window of {model.config.num_sweeps} sweeps")
     if out.exists() and not out.is_dir():
         raise ValueError(f"--out {out}: exists and is not a directory")
+    if predictions is not None:
+        p = read_predictions(predictions)
+        if p.header.dataset_sha256 != manifest_sha256(dataset):
+            raise ValueError(f"--predictions {predictions}: made on another dataset ({p.header.dataset}) than {data}")
+        if p.header.checkpoint is None or Path(p.header.checkpoint).resolve() != ckpt_path.resolve():
+            raise ValueError(f"--predictions {predictions}: made by {p.header.checkpoint}, not {ckpt_path}")
     out.mkdir(parents=True, exist_ok=True)
 
-    result = predict(model.to(device), windows, workers=workers, device=device, progress=progress)
+    if predictions is not None:
+        gts = dataset_ground_truth(dataset, p.header.frames, p.header.roi_m, p.header.min_points)
+        result = ModelPredictions(list(p.header.frames), p.frame_detections(), gts)
+    else:
+        result = predict(model.to(device), windows, workers=workers, device=device, progress=progress)
     ev = evaluate(result.detections, result.ground_truth, dt=model.config.sweep_period_s)
     c = model.config
     label = f"{c.name}, temporal {c.variant.temporal}, backbone {c.variant.backbone}, {c.variant.strategy}"
@@ -81,7 +97,7 @@ def write_report(
     plot_learning_curves(rows, curves, title=f"{run.name}: {label}")
 
     pictures = []
-    for k in evenly_spaced(len(windows), frames)[: frames or 0]:
+    for k in evenly_spaced(len(result.frames), frames)[: frames or 0]:
         index = result.frames[k]
         frame = dataset[index]
         points = frame.sweep.xyz[frame.sweep.valid]

@@ -1,4 +1,5 @@
-"""``mvfusenet report RUN --data DIR --out DIR [--frames N] [--workers W] [--device D] [--quiet]``."""
+"""``mvfusenet report RUN --data DIR --out DIR [--frames N] [--predictions FILE] [--workers W] [--device D]
+[--quiet]``."""
 
 from __future__ import annotations
 
@@ -16,9 +17,11 @@ def _report(args: argparse.Namespace) -> int:
     from .build import write_report
 
     total = len(simlidar.dataset.open(args.data))
-    with tqdm(total=total, desc="evaluating", unit="frame", disable=args.quiet, dynamic_ncols=True,
+    quiet = args.quiet or args.predictions is not None
+    with tqdm(total=total, desc="evaluating", unit="frame", disable=quiet, dynamic_ncols=True,
               file=sys.stderr) as bar:  # fmt: skip
-        paths = write_report(args.run, args.data, args.out, args.frames, args.workers, args.device, bar.update)
+        paths = write_report(args.run, args.data, args.out, args.frames, args.workers, args.device, bar.update,
+                             args.predictions)  # fmt: skip
     print(f"report: {paths.report}")
     return 0
 
@@ -31,5 +34,8 @@ def register(sub, count) -> None:
     r.add_argument("--frames", type=count, default=6, help="BEV pictures of evenly spaced frames (default 6)")
     r.add_argument("--workers", type=count, default=2, help="DataLoader worker processes (default 2)")
     r.add_argument("--device", default="cpu", choices=("cpu", "cuda"))
+    r.add_argument(
+        "--predictions", help="reuse this predictions file of the run's checkpoint on DIR (eval --predictions)"
+    )
     r.add_argument("--quiet", action="store_true", help="no progress bar")
     r.set_defaults(func=_report)

@@ -6,12 +6,13 @@
 
 Each variant (at matched parameter counts, ``model.architecture``) is trained with the same options and
 budget into ``OUT/<variant>/`` (a normal run directory: rerunning the command resumes an unfinished
-one and skips a finished one), then its best.pt is evaluated on every frame of ``val``. Written:
+one and skips a finished one, so the three studies may share one OUT and the variants they have in
+common), then its best.pt is evaluated on every frame of ``val``. Written, for study NAME:
 
-    OUT/table.md    the paper's layout, one row per variant, with parameter counts and steps trained
-    OUT/results.json  {"study", "config", "budget", "variants": [{"variant", "label", "params", "steps",
-                    "run", "metrics": <the eval JSON>}]}
-    OUT/study.png   AP per class and threshold, and L2 at 3 s, per variant
+    OUT/NAME.md     the paper's layout, one row per variant, with parameter counts and steps trained
+    OUT/NAME.json   {"study", "config", "budget", "batch_size", "variants": [{"variant", "label", "params",
+                    "steps", "run", "metrics": <the eval JSON>}]}
+    OUT/NAME.png    AP per class and threshold, and L2 at 3 s, per variant
 """
 
 from __future__ import annotations
@@ -134,9 +135,9 @@ def _write(study: str, base, out: Path, rows: list[StudyRow]) -> None:
             for r in rows
         ],
     }
-    with atomic_write(out / "results.json") as f:
+    with atomic_write(out / f"{study}.json") as f:
         f.write((json.dumps(payload, indent=2) + "\n").encode())
     _, _, table = STUDY_NAMES[study]
-    with atomic_write(out / "table.md") as f:
+    with atomic_write(out / f"{study}.md") as f:
         f.write(study_markdown(study, table, base, rows).encode())
-    study_plot(rows, out / "study.png", f"{study} ({base.config}, {budget})")
+    study_plot(rows, out / f"{study}.png", f"{study} ({base.config}, {budget})")

@@ -18,8 +18,9 @@ def _ablate(args: argparse.Namespace) -> int:
 
     out = Path(args.out)
     rows = run_study(args.study, options_from_args(args), out, workers=args.workers)
-    print((out / "table.md").read_text(encoding="utf-8"))
-    print(f"{len(rows)} variants ({STUDY_NAMES[args.study][2]} of the paper): {out}/table.md, results.json, study.png")
+    print((out / f"{args.study}.md").read_text(encoding="utf-8"))
+    name = f"{out}/{args.study}"
+    print(f"{len(rows)} variants ({STUDY_NAMES[args.study][2]} of the paper): {name}.md, {name}.json, {name}.png")
     return 0
 
 
