@@ -157,3 +157,26 @@ def test_collate(scene_frames, elevation, sample):
     assert len(batch.meta) == 2
     with pytest.raises(ValueError, match="empty"):
         collate([])
+
+
+def test_gaussian_radius_and_heatmap_hand_case():
+    from mvfusenet.data.build import gaussian_radius
+
+    # A 9 x 4 cell box shifted d along both axes keeps IoU 0.1 where (9 - d)(4 - d) = 2 * 0.1 * 36 / 1.1.
+    d = gaussian_radius(np.array([9.0]), np.array([4.0]), 0.1)[0]
+    assert (9 - d) * (4 - d) == pytest.approx(7.2 / 1.1)
+    # A 2 x 2 m vehicle of the tiny config (1 m cells) sits at a cell centre: radius max(int(0.6), 1) = 1,
+    # sigma 0.5, so its 8 neighbours hold exp(-2) (diagonal) and exp(-1 / 0.5) ... exp(-d^2 / 0.5).
+    frame = FrameArrays(
+        sweep=None, ego_pose=np.eye(4), timestamp=0.0, boxes=np.array([[0.5, 0.5, -1.0, 2.0, 2.0, 1.5, 0.0]]),
+        classes=np.array([DETECTION_CLASSES[0]], np.uint8), track_ids=np.array([1]),
+        future=np.zeros((1, 30, 2)), future_valid=np.ones((1, 30), bool), past=np.zeros((1, 5, 2)),
+        velocities=np.zeros((1, 3)), num_points=np.array([10]), map=None,
+    )  # fmt: skip
+    heatmap, obj, _ = make_targets(frame, TINY)
+    i, j = obj.cell[0].tolist()
+    patch = heatmap[0, i - 1 : i + 2, j - 1 : j + 2].numpy()
+    want = np.exp(-np.array([[2, 1, 2], [1, 0, 1], [2, 1, 2]]) / (2 * 0.5**2))
+    np.testing.assert_allclose(patch, want, rtol=1e-6)
+    assert heatmap.sum() == pytest.approx(want.sum(), rel=1e-6)
+    assert obj.box.shape == (1, 8) and obj.box[0, 6] == -1.0 and obj.box[0, 7] == pytest.approx(math.log(1.5))
