@@ -306,6 +306,9 @@ class TrajectorySpec:
     rroi_cells:     samples per side of the ROI (bilinear, from the backbone output).
     rroi_channels:  1x1-conv reduction of the backbone features before sampling.
     rroi_convs:     stride-2 Conv 3x3 layers on the ROI before its MLP.
+    actor_frame:    per detection class: the centre-cell head forecasts in the actor's box frame (its
+                    heading, as the rotated ROI does) rather than the sensor's axes. The paper does not
+                    say; in the actor's frame most motion is along +x, an easier map to learn.
     """
 
     horizon: int = 30
@@ -314,10 +317,13 @@ class TrajectorySpec:
     rroi_cells: int = 30
     rroi_channels: int = 32
     rroi_convs: int = 3
+    actor_frame: tuple[bool, ...] = (True, True, True)
 
     def __post_init__(self) -> None:
         for name in ("horizon", "hidden", "rroi_m", "rroi_cells", "rroi_channels"):
             _positive(f"trajectory.{name}", getattr(self, name))
+        if len(self.actor_frame) != len(DETECTION_CLASSES):
+            raise ValueError(f"trajectory.actor_frame needs one flag per detection class ({len(DETECTION_CLASSES)})")
         if self.rroi_convs < 0:
             raise ValueError("trajectory.rroi_convs must be non-negative")
 
@@ -466,6 +472,8 @@ class MVFuseNetConfig:
         backbone = d["backbone"]
         decode = dict(d["decode"])
         decode["nms_iou"] = tuple(decode["nms_iou"])
+        trajectory = dict(d["trajectory"])
+        trajectory["actor_frame"] = tuple(bool(f) for f in trajectory["actor_frame"])
         return cls(
             name=d["name"],
             rv=RVSpec(**d["rv"]),
@@ -483,7 +491,7 @@ class MVFuseNetConfig:
                 rv_only_convs=backbone["rv_only_convs"],
             ),
             head=HeadSpec(**d["head"]),
-            trajectory=TrajectorySpec(**d["trajectory"]),
+            trajectory=TrajectorySpec(**trajectory),
             loss=LossSpec(**d["loss"]),
             decode=DecodeSpec(**decode),
             augment=AugmentSpec(**d["augment"]),

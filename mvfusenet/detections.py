@@ -54,8 +54,8 @@ class FrameDetections:
     waypoints:       (N, T, 2) float64 future centres (x, y) at +dt .. +T dt, reference sensor frame.
     waypoint_scales: (N, T, 2) float32 Laplace scales (m) along the axes of the frame the waypoints were
                      predicted in, whose heading in the reference frame is ``scale_yaw``.
-    scale_yaw:       (N,) float64 that heading: the box yaw for vehicles forecast from a rotated ROI,
-                     0 (the sensor axes) for actors forecast from their centre cell.
+    scale_yaw:       (N,) float64 that heading: the box yaw for actors forecast in their own frame (the
+                     rotated ROI; centre-cell heads with ``trajectory.actor_frame``), else 0 (sensor axes).
     z, height:       (N,) float64 box centre height and box height (m); NaN where not predicted.
     """
 

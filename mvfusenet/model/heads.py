@@ -6,8 +6,9 @@ Detection: per class, whether a BEV output cell holds an object's centre (logit)
 Trajectory: T waypoints per actor, each a 2D Laplace (position, scale) with independent axes. Vehicles
 (with ``variant.rroi``) are forecast from a 60 x 60 m rotated ROI of the backbone features centred on the
 actor and aligned with its heading, so their waypoints are predicted in the actor's frame; pedestrians
-and bikes (and vehicles without RROI) from the feature vector of their centre cell, in the sensor's
-axes. Either way, waypoints are offsets from the actor's current centre.
+and bikes (and vehicles without RROI) from the feature vector of their centre cell, also in the actor's
+frame by default (``TrajectorySpec.actor_frame``; else the sensor's axes). Either way, waypoints are
+offsets from the actor's current centre.
 """
 
 from __future__ import annotations
@@ -52,7 +53,7 @@ class TrajectoryOutput:
 
     offset:    (M, T, 2) waypoint means relative to the actor's centre, in the prediction frame.
     log_scale: (M, T, 2) log Laplace scales (m) along that frame's axes.
-    frame_yaw: (M,) heading of the prediction frame in the reference frame (actor yaw for RROI, else 0).
+    frame_yaw: (M,) heading of the prediction frame in the reference frame (the actor's yaw, or 0: sensor axes).
     origin:    (M, 2) the actor centres the offsets start from.
     """
 
@@ -174,6 +175,8 @@ class TrajectoryHeads(nn.Module):
         self.horizon = spec.horizon
         # Sec. 3.4: a rotated ROI for vehicles; the centre cell for pedestrians and bikes.
         self.rroi_class = tuple(c == Semantic.VEHICLE and config.variant.rroi for c in DETECTION_CLASSES)
+        # The rotated ROI is aligned with the actor; a centre-cell head by ``actor_frame``.
+        self.in_actor_frame = tuple(r or a for r, a in zip(self.rroi_class, spec.actor_frame, strict=True))
         self.heads = nn.ModuleList(
             RROITrajectoryHead(in_channels, spec, config.bev.roi_m, config.bev.out_cell_m)
             if rroi
@@ -190,7 +193,7 @@ class TrajectoryHeads(nn.Module):
             if idx.numel() == 0:
                 continue
             raw = raw.index_copy(0, idx, head(features, queries.select(idx)))
-            if self.rroi_class[k]:
+            if self.in_actor_frame[k]:
                 frame_yaw = frame_yaw.index_copy(0, idx, queries.yaw[idx].to(features.dtype))
         return TrajectoryOutput(
             offset=raw[..., :2],

@@ -60,16 +60,18 @@ def test_shapes_through_every_stage(temporal, backbone, strategy, inputs, querie
 
 
 @pytest.mark.parametrize("rroi", [True, False])
-def test_trajectory_frames_follow_the_class(rroi, inputs, queries):
-    model = MVFuseNet(TINY.with_variant(rroi=rroi), uniform_elevation(32)).eval()
+@pytest.mark.parametrize("actor_frame", [(True, True, True), (False, False, True)])
+def test_trajectory_frames_follow_the_class(rroi, actor_frame, inputs, queries):
+    config = TINY.with_variant(rroi=rroi)
+    config = dataclasses.replace(config, trajectory=dataclasses.replace(config.trajectory, actor_frame=actor_frame))
+    model = MVFuseNet(config, uniform_elevation(32)).eval()
     with torch.no_grad():
         traj = model(inputs, queries).trajectories
-    vehicles = queries.class_index == 0
-    if rroi:
-        torch.testing.assert_close(traj.frame_yaw[vehicles], queries.yaw[vehicles])
-    else:
-        assert traj.frame_yaw[vehicles].eq(0).all()
-    assert traj.frame_yaw[~vehicles].eq(0).all()
+    for k in range(3):
+        mine = queries.class_index == k
+        own = actor_frame[k] or (k == 0 and rroi)  # the rotated ROI is always the actor's frame
+        want = queries.yaw[mine] if own else torch.zeros(int(mine.sum()))
+        torch.testing.assert_close(traj.frame_yaw[mine], want)
     torch.testing.assert_close(traj.origin, queries.centre)
 
 
