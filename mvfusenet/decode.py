@@ -131,9 +131,10 @@ def detect(model: MVFuseNet, inputs: ModelInputs) -> list[FrameDetections]:
         yaw=torch.from_numpy(boxes[:, 4]).float().to(device),
     )
     traj = model.forecast(features, queries)
-    waypoints = traj.waypoints().cpu().numpy().astype(np.float64)
-    scales = traj.scale().cpu().numpy()
-    frame_yaw = traj.frame_yaw.cpu().numpy().astype(np.float64)
+    # .float(): under autocast the heads may have run in bfloat16, which numpy has no type for
+    waypoints = traj.waypoints().float().cpu().numpy().astype(np.float64)
+    scales = traj.scale().float().cpu().numpy()
+    frame_yaw = traj.frame_yaw.float().cpu().numpy().astype(np.float64)
     semantic = np.array([int(c) for c in DETECTION_CLASSES], dtype=np.uint8)
     out, start = [], 0
     for c in candidates:

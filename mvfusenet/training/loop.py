@@ -324,9 +324,12 @@ class _Trainer:
                             bar.total = plan["total_steps"]
                             bar.refresh()
                     at_end = step == phase.stop
+                    checkpoint = plan is not None and (at_end or step % opts.checkpoint_every == 0)
                     if at_end or (opts.val_every and step % opts.val_every == 0):
+                        if checkpoint:  # the steps are safe before validation, whatever happens there
+                            self.save_last(model, optimizer, scaler, step, plan)
                         self.validate(model, step, phase)
-                    if plan is not None and (at_end or step % opts.checkpoint_every == 0):
+                    if checkpoint:
                         self.save_last(model, optimizer, scaler, step, plan)
                 if interrupted:
                     if plan is not None:
