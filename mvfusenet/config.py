@@ -307,8 +307,9 @@ class TrajectorySpec:
     rroi_channels:  1x1-conv reduction of the backbone features before sampling.
     rroi_convs:     stride-2 Conv 3x3 layers on the ROI before its MLP.
     actor_frame:    per detection class: the centre-cell head forecasts in the actor's box frame (its
-                    heading, as the rotated ROI does) rather than the sensor's axes. The paper does not
-                    say; in the actor's frame most motion is along +x, an easier map to learn.
+                    heading, as the rotated ROI does) rather than the sensor's axes (the default). The
+                    paper does not say; 300 steps of `small` in the actor's frame gave no better L2 and
+                    lower AP on the default scenario, and at inference a wrong box yaw turns the forecast.
     """
 
     horizon: int = 30
@@ -317,7 +318,7 @@ class TrajectorySpec:
     rroi_cells: int = 30
     rroi_channels: int = 32
     rroi_convs: int = 3
-    actor_frame: tuple[bool, ...] = (True, True, True)
+    actor_frame: tuple[bool, ...] = (False, False, False)
 
     def __post_init__(self) -> None:
         for name in ("horizon", "hidden", "rroi_m", "rroi_cells", "rroi_channels"):

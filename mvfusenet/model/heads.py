@@ -6,9 +6,9 @@ Detection: per class, whether a BEV output cell holds an object's centre (logit)
 Trajectory: T waypoints per actor, each a 2D Laplace (position, scale) with independent axes. Vehicles
 (with ``variant.rroi``) are forecast from a 60 x 60 m rotated ROI of the backbone features centred on the
 actor and aligned with its heading, so their waypoints are predicted in the actor's frame; pedestrians
-and bikes (and vehicles without RROI) from the feature vector of their centre cell, also in the actor's
-frame by default (``TrajectorySpec.actor_frame``; else the sensor's axes). Either way, waypoints are
-offsets from the actor's current centre.
+and bikes (and vehicles without RROI) from the feature vector of their centre cell, in the sensor's axes
+(or the actor's frame, with ``TrajectorySpec.actor_frame``). Either way, waypoints are offsets from the
+actor's current centre.
 """
 
 from __future__ import annotations

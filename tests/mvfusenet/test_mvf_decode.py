@@ -61,8 +61,9 @@ def test_detect_outputs_typed_detections_with_forecasts():
         assert d.waypoint_scales.shape == (len(d), 30, 2) and (d.waypoint_scales > 0).all()
         assert np.all(np.diff(d.scores) <= 0)
         assert set(d.classes.tolist()) <= {int(Semantic.VEHICLE), int(Semantic.PEDESTRIAN), int(Semantic.BICYCLE)}
-        # every class forecast in its box's frame (the RROI, and the centre-cell heads by default)
-        np.testing.assert_allclose(d.scale_yaw, d.boxes[:, 4], atol=1e-6)
+        veh = d.classes == Semantic.VEHICLE
+        np.testing.assert_allclose(d.scale_yaw[veh], d.boxes[veh, 4], atol=1e-6)  # RROI: the actor's frame
+        assert np.all(d.scale_yaw[~veh] == 0)  # centre-cell heads: the sensor's axes by default
 
 
 def test_empty_sweep_gives_no_detections():
