@@ -162,7 +162,14 @@ class _Trainer:
                 raise ValueError(f"--resume: {self.out} was started with other {', '.join(differ)}")
             self.state = ckpt
         elif self.out.exists() and (not self.out.is_dir() or any(self.out.iterdir())):
-            raise ValueError(f"{self.out} exists and is not empty: pass --resume to continue its run, or a new --out")
+            # A run stopped before its first checkpoint left only its options and logs: start it afresh.
+            started_only = (self.out / "options.json").is_file() and not any(
+                (self.out / name).exists() for name in ("last.pt", "best.pt")
+            )
+            if not started_only:
+                raise ValueError(
+                    f"{self.out} exists and is not empty: pass --resume to continue its run, or a new --out"
+                )
         self.val_windows = WindowDataset(self.val_set, self.elevation, self.config)
         if len(self.val_windows) == 0:
             raise ValueError(f"{opts.val}: no window of {self.config.num_sweeps} consecutive frames to validate on")
