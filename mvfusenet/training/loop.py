@@ -17,7 +17,8 @@ and the step, every state is restored, and on the CPU with the same world size t
 those of a run never interrupted, bit for bit.
 
 With ``minutes`` the step count is not known in advance: the first ``PROBE_STEPS`` steps run at the
-starting learning rate while their pace (loader included) and that of a validation batch are measured;
+starting learning rate while their pace (loader included, the first two left out) and that of a
+validation batch are measured;
 the steps that then fit the budget are fixed (and stored in last.pt), and the cosine spans the rest.
 The budget counts the training steps and validations; the one-time frame caching is before it.
 """
@@ -53,6 +54,7 @@ from .step import CosineSchedule, make_optimizer, train_step, unwrap
 __all__ = ["PROBE_STEPS", "Phase", "TrainSummary", "train", "validation_scalars"]
 
 PROBE_STEPS = 10
+PROBE_WARMUP = 2
 LOG_EVERY = 10
 STATE_KIND = "mvfusenet-training-state"
 
@@ -324,8 +326,10 @@ class _Trainer:
                             "train/data_wait": wait / span,
                         })  # fmt: skip
                         tick, seen, wait = time.perf_counter(), 0, 0.0
+                    if plan is None and step == PROBE_WARMUP:
+                        probe_start = time.perf_counter()
                     if plan is None and step == PROBE_STEPS:
-                        plan = self._plan(step, model)
+                        plan = self._plan(step, model, (time.perf_counter() - probe_start) / (step - PROBE_WARMUP))
                         phase = self._phase_at(step - 1, plan)
                         if bar is not None:
                             bar.total = plan["total_steps"]
@@ -401,11 +405,11 @@ class _Trainer:
             inner.encode = torch.compile(inner.encode)
         return model, optimizer
 
-    def _plan(self, step: int, model) -> dict:
-        """The step count that fits ``minutes``, from the pace of the probe steps and of a validation batch."""
+    def _plan(self, step: int, model, per_step: float) -> dict:
+        """The step count that fits ``minutes``, from the pace of the probe steps (after the first
+        ``PROBE_WARMUP``, which start the loader and warm the kernels; loader and logging included) and
+        of a validation batch."""
         opts = self.opts
-        pace = self.elapsed() - self.elapsed_before  # the probe steps, loader and logging included
-        per_step = pace / step
         m = unwrap(model)
         t0 = time.perf_counter()
         keys = self.val_keys[: opts.batch_size]
