@@ -73,34 +73,37 @@ def format_table(rows: Sequence[tuple[str, Evaluation]], baseline: bool = True) 
         lines.append(" | ".join(cells))
         if baseline:
             lines.append(" | ".join(cv_cells))
-    counts = "; ".join(
-        f"{s.name.lower()}: {m.num_gt} ground truth, {m.num_pred} detections, {m.num_tp} true positives"
-        for s, m in first.classes.items()
-    )
-    lines.append(f"{first.frames} frames; {counts} (first row)")
+    for s, m in first.classes.items():
+        lines.append(f"{s.name.lower():>10}: {m.num_gt} ground truth, {m.num_pred} detections, {m.num_tp} true "
+                     f"positives (at IoU {min(m.ap):g})")  # fmt: skip
+    lines.append(f"{first.frames} frames" + (" (counts: first row)" if len(rows) > 1 else ""))
     return "\n".join(lines)
 
 
-def markdown_table(rows: Sequence[tuple[str, Evaluation]], baseline: bool = True) -> str:
-    """Table 2's layout as a markdown table (one row per named evaluation, constant velocity beneath)."""
+def markdown_table(rows: Sequence[tuple[str, Evaluation]], extra: Sequence[dict[str, str]] | None = None) -> str:
+    """The metrics as markdown, one table per class (Table 2's column groups side by side are too wide for
+    a page): a row per named evaluation with AP at both IoU thresholds, L2 (cm) at each horizon and the
+    constant-velocity L2 of the same true positives; ``extra`` adds columns per row (e.g. parameters)."""
     if not rows:
         return ""
-    first = rows[0][1]
-    head = ["model"]
-    for semantic, m in first.classes.items():
-        name = semantic.name.lower()
-        head += [f"{name} AP@{t:g}" for t in m.ap] + [f"{name} L2 {h:g} s (cm)" for h in m.l2]
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    extra = list(extra) if extra is not None else [{} for _ in rows]
+    extra_keys = list(extra[0]) if extra else []
 
     def fmt(v: float) -> str:
         return "-" if v is None or math.isnan(v) else f"{v:.1f}"
 
-    for name, ev in rows:
-        cells, cv = [name], ["constant velocity"]
-        for m in ev.classes.values():
+    out = []
+    for semantic, m0 in rows[0][1].classes.items():
+        head = ["", *extra_keys]
+        head += [f"AP@{t:g}" for t in m0.ap] + [f"L2 {h:g} s" for h in m0.l2]
+        head += [f"cv L2 {h:g} s" for h in m0.l2 if h > 0]
+        lines = [f"**{semantic.name.lower()}** (AP %, L2 cm; cv: constant velocity)", "",
+                 "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]  # fmt: skip
+        for (name, ev), more in zip(rows, extra, strict=True):
+            m = ev.classes[semantic]
+            cells = [name, *(more[k] for k in extra_keys)]
             cells += [fmt(v) for v in m.ap.values()] + [fmt(v * 100) for v in m.l2.values()]
-            cv += ["" for _ in m.ap] + [fmt(v * 100) for v in m.l2_constant_velocity.values()]
-        lines.append("| " + " | ".join(cells) + " |")
-        if baseline:
-            lines.append("| " + " | ".join(cv) + " |")
-    return "\n".join(lines)
+            cells += [fmt(m.l2_constant_velocity[h] * 100) for h in m.l2 if h > 0]
+            lines.append("| " + " | ".join(cells) + " |")
+        out.append("\n".join(lines))
+    return "\n\n".join(out)

@@ -132,7 +132,7 @@ def write_report(
         "## Metrics",
         "",
         "AP in percent (vehicles at BEV IoU 0.5 / 0.7, pedestrians and bicycles at 0.1 / 0.3); L2 in cm of the "
-        "true positives at the lower threshold. *Constant velocity* forecasts the same true positives from "
+        "true positives at the lower threshold. *cv* (constant velocity) forecasts the same true positives from "
         "their detected centres with their actors' true velocities: a learned forecast should beat it.",
         "",
         markdown_table([(c.name, ev)]),

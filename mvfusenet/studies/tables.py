@@ -2,46 +2,32 @@
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
+from ..evaluation.results import markdown_table
+
 __all__ = ["study_markdown", "study_plot"]
 
 
-def _fmt(v: float | None, scale: float = 1.0) -> str:
-    return "-" if v is None or math.isnan(v) else f"{v * scale:.1f}"
-
-
 def study_markdown(study: str, paper_table: str, base, rows: Sequence) -> str:
-    """One row per variant: params, steps, then per class AP at both thresholds and L2 (cm) at 0/1/3 s,
-    with the constant-velocity L2 of the same true positives in a second row."""
+    """One table per class, one row per variant: parameters, steps, AP at both thresholds, L2 (cm) at
+    0/1/3 s and the constant-velocity L2 of the same true positives."""
     if not rows:
         return ""
-    first = rows[0].evaluation
-    head = ["variant", "params", "steps"]
-    for semantic, m in first.classes.items():
-        n = semantic.name.lower()
-        head += [f"{n} AP@{t:g}" for t in m.ap] + [f"{n} L2 {h:g}s" for h in m.l2]
     budget = f"{base.steps} steps" if base.steps is not None else f"{base.minutes} minutes"
     lines = [
         f"# {study} (the paper's {paper_table}) on synthetic data",
         "",
         f"Config `{base.config}`, batch {base.batch_size}, {budget} per variant; trained on "
-        f"{', '.join(f'`{d}`' for d in base.data)}, evaluated on every frame of `{base.val}`. AP in %, L2 in cm; "
-        "*cv* rows: constant-velocity forecasts of the same true positives with their true velocities.",
+        f"{', '.join(f'`{d}`' for d in base.data)}, evaluated on every frame of `{base.val}`.",
         "",
-        "| " + " | ".join(head) + " |",
-        "|" + "---|" * len(head),
+        markdown_table(
+            [(r.label, r.evaluation) for r in rows], [{"params": f"{r.params:,}", "steps": str(r.steps)} for r in rows]
+        ),
     ]
-    for r in rows:
-        cells, cv = [r.label, f"{r.params:,}", str(r.steps)], [f"{r.label} (cv)", "", ""]
-        for m in r.evaluation.classes.values():
-            cells += [_fmt(v) for v in m.ap.values()] + [_fmt(v, 100) for v in m.l2.values()]
-            cv += ["" for _ in m.ap] + [_fmt(v, 100) for v in m.l2_constant_velocity.values()]
-        lines += ["| " + " | ".join(cells) + " |", "| " + " | ".join(cv) + " |"]
     return "\n".join(lines) + "\n"
 
 
