@@ -41,6 +41,7 @@ class BenchResult:
     latency_ms: float
     device: str
     backward: bool = False
+    precision: str = "fp32"
 
 
 def _sync(device: torch.device) -> None:
@@ -55,10 +56,15 @@ def bench(
     warmup: int = 2,
     repeats: int = 5,
     backward: bool = False,
+    precision: str = "fp32",
 ) -> BenchResult:
-    """Measure one configuration (with its variant) on one device."""
+    """Measure one configuration (with its variant) on one device, in float32 or under bfloat16 / float16
+    autocast (``precision``; the loss in float32, as in training)."""
     if repeats < 1 or warmup < 0 or batch_size < 1:
         raise ValueError("repeats and batch_size must be at least 1, warmup at least 0")
+    if precision not in ("fp32", "bf16", "fp16"):
+        raise ValueError(f"precision must be fp32, bf16 or fp16, got {precision!r}")
+    dtype = {"bf16": torch.bfloat16, "fp16": torch.float16}.get(precision)
     dev = torch.device(device)
     torch.manual_seed(0)
     model = MVFuseNet(config, uniform_elevation(config.rv.height)).to(dev).eval()
@@ -72,12 +78,14 @@ def bench(
     targets = synthetic_targets(config, queries.to("cpu"), batch_size).to(dev)
 
     def run() -> None:
-        if backward:
+        with torch.autocast(dev.type, dtype=dtype or torch.bfloat16, enabled=dtype is not None):
+            if not backward:
+                with torch.no_grad():
+                    model(inputs, queries)
+                return
             model.zero_grad(set_to_none=True)
-            mvfusenet_loss(model(inputs, queries), targets, config.loss).total.backward()
-        else:
-            with torch.no_grad():
-                model(inputs, queries)
+            output = model(inputs, queries)
+        mvfusenet_loss(output.float(), targets, config.loss).total.backward()
 
     model.train(backward)
     for _ in range(warmup):
@@ -100,4 +108,5 @@ def bench(
         latency_ms=1000.0 * statistics.median(times),
         device=dev.type if dev.type == "cpu" else torch.cuda.get_device_name(dev),
         backward=backward,
+        precision=precision,
     )

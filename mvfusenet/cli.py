@@ -8,10 +8,11 @@
     mvfusenet bench [--config NAME] [--temporal {rv,bev,both}] [--backbone {rv,bev,both}]
                     [--strategy {sequential,one-shot}] [--all-variants] [--json]
                     [--device {auto,cpu,cuda}] [--batch-size B] [--warmup N] [--repeats N] [--threads N]
-                    [--backward]
+                    [--backward] [--precision fp32|bf16|fp16]
 
 ``--json`` prints one object per line with the keys config, temporal, backbone, strategy, params, macs,
-latency_ms, device; with ``--backward`` (latency of forward + loss + backward) it adds "pass".
+latency_ms, device; with ``--backward`` (latency of forward + loss + backward) it adds "pass", with
+``--precision bf16`` or ``fp16`` (under autocast) "precision".
 
 Bad arguments print one line, ``mvfusenet: error: ...``, and exit with status 2.
 """
@@ -73,6 +74,7 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--repeats", type=_positive_int, default=5, help="timed runs (the median is reported)")
     b.add_argument("--threads", type=_positive_int, help="torch CPU threads (default: torch's)")
     b.add_argument("--backward", action="store_true", help="time forward + loss + backward (a training pass)")
+    b.add_argument("--precision", default="fp32", choices=("fp32", "bf16", "fp16"), help="autocast (default fp32)")
     b.set_defaults(func=_bench)
     training_commands.register(sub, _positive_int, _count)
     evaluation_commands.register(sub, _positive_int)
@@ -109,10 +111,12 @@ def _bench(args: argparse.Namespace) -> int:
               f"{what:>11}  device")  # fmt: skip
     for config in configs:
         for device in devices:
-            r = bench(config, device, args.batch_size, args.warmup, args.repeats, args.backward)
+            r = bench(config, device, args.batch_size, args.warmup, args.repeats, args.backward, args.precision)
             if args.json:
                 row = dataclasses.asdict(r)
                 del row["backward"]
+                if r.precision == "fp32":
+                    del row["precision"]
                 if r.backward:
                     row["pass"] = "forward+backward"
                 print(json.dumps(row), flush=True)

@@ -26,6 +26,14 @@ class ModelOutput:
     dense: DenseDetections
     trajectories: TrajectoryOutput
 
+    def float(self) -> ModelOutput:
+        """The same outputs in float32 (after a forward under bfloat16 / float16 autocast)."""
+        d, t = self.dense, self.trajectories
+        return ModelOutput(
+            dense=DenseDetections(d.cls_logits.float(), d.box.float()),
+            trajectories=TrajectoryOutput(t.offset.float(), t.log_scale.float(), t.frame_yaw.float(), t.origin.float()),
+        )
+
 
 class MVFuseNet(nn.Module):
     """The model of a configuration and variant.

@@ -14,8 +14,7 @@ import torch
 
 from ..data.sample import Batch
 from ..losses import LossBreakdown, mvfusenet_loss
-from ..model.heads import DenseDetections, TrajectoryOutput
-from ..model.mvfusenet import ModelOutput, MVFuseNet
+from ..model.mvfusenet import MVFuseNet
 
 __all__ = ["PRECISIONS", "CosineSchedule", "StepResult", "make_optimizer", "train_step", "unwrap"]
 
@@ -85,7 +84,7 @@ def train_step(
         output = model(batch.inputs, batch.targets.objects.queries())
     # The loss in float32 whatever the forward ran in: the focal terms of 10^5 background cells and the
     # Laplace KL both lose too much in half precision.
-    losses = mvfusenet_loss(_float(output), batch.targets, unwrap(model).config.loss)
+    losses = mvfusenet_loss(output.float(), batch.targets, unwrap(model).config.loss)
     optimizer.zero_grad(set_to_none=True)
     if scaler is not None:
         scaler.scale(losses.total).backward()
@@ -100,11 +99,3 @@ def train_step(
     else:
         optimizer.step()
     return StepResult(losses.detached(), float(norm))
-
-
-def _float(output: ModelOutput) -> ModelOutput:
-    d, t = output.dense, output.trajectories
-    return ModelOutput(
-        dense=DenseDetections(d.cls_logits.float(), d.box.float()),
-        trajectories=TrajectoryOutput(t.offset.float(), t.log_scale.float(), t.frame_yaw.float(), t.origin.float()),
-    )
