@@ -5,6 +5,7 @@ warm start of Sec. 4.2: pre-train without the rotated ROI, then start the RROI m
 from __future__ import annotations
 
 import os
+import pickle
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -69,7 +70,11 @@ def load_checkpoint(path: str | Path, map_location: str | torch.device = "cpu") 
     try:
         payload = torch.load(path, map_location=map_location, weights_only=True)
     except Exception as exc:  # truncated zips, pickles of non-tensor objects, ... raise many kinds
-        raise CheckpointError(f"{path}: not a readable checkpoint ({type(exc).__name__}: {exc})") from None
+        if isinstance(exc, pickle.UnpicklingError):  # torch's message would suggest weights_only=False
+            why = "it is not plain tensors and numbers, which is all weights_only=True loads"
+        else:
+            why = f"{type(exc).__name__}: {(str(exc).strip().splitlines() or [''])[0][:200]}"
+        raise CheckpointError(f"{path}: not a readable checkpoint ({why})") from None
     if not isinstance(payload, dict) or payload.get("format") != FORMAT_VERSION:
         got = payload.get("format") if isinstance(payload, dict) else type(payload).__name__
         raise CheckpointError(f"{path}: checkpoint format {got!r}, this code reads {FORMAT_VERSION}")
