@@ -90,6 +90,16 @@ class MapLayers:
     ARRAY_KEYS: ClassVar[tuple[str, ...]] = ("grid_origin", "grid_resolution", "areas", "centerlines", "boundaries")
 
     # --- queries ---------------------------------------------------------------------------------
+    def area_bits(self, xy: np.ndarray) -> np.ndarray:
+        """The :class:`~simlidar.world.areas.AreaBit` flags under world points ``xy`` (..., 2); 0 off the raster."""
+        xy = np.asarray(xy, dtype=np.float64)
+        g = self.grid
+        ix = np.floor((xy[..., 0] - g.origin[0]) / g.resolution).astype(np.int64)
+        iy = np.floor((xy[..., 1] - g.origin[1]) / g.resolution).astype(np.int64)
+        ny, nx = g.shape
+        inside = (ix >= 0) & (ix < nx) & (iy >= 0) & (iy < ny)
+        return np.where(inside, self.areas[np.clip(iy, 0, ny - 1), np.clip(ix, 0, nx - 1)], 0).astype(np.uint8)
+
     def rasterize(self, pose: np.ndarray, size_m: float, resolution_m: float) -> np.ndarray:
         """The map around ``pose`` as a (C, n, n) float32 grid of 0/1, channels in :attr:`layers` order.
 

@@ -1,0 +1,388 @@
+"""``DriveEnv``: the SUMO + LiDAR world as a Gymnasium environment, the ego driven by the agent."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+import gymnasium as gym
+import libsumo
+import numpy as np
+from gymnasium import spaces
+
+from ..classes import Semantic
+from ..geometry import bev_boxes_overlap, center_to_sumo, pose_from_xyz_yaw
+from ..scenario import FRAME_PERIOD, Scenario
+from ..scenario import load as load_scenario
+from ..world.areas import AreaBit
+from .ego_control import BicycleLimits, BicycleState, KinematicBicycle, MetaAction
+from .render import render_bev
+from .safety import min_time_to_collision
+from .scripted import EventPlayer
+from .world import ClosedLoopWorld, Snapshot
+
+__all__ = ["DriveEnv", "EgoReadout", "Reward"]
+
+# Observation bounds: generous physical ranges; values are clipped into them.
+_MAX_SPEED = 70.0  # m/s
+_MAX_YAW_RATE = 10.0  # rad/s
+_MAX_ACCEL = 30.0  # m/s²
+_MAX_PROGRESS = 1e5  # m
+_OBJECT_COLUMNS = ("valid", "class", "x", "y", "yaw", "length", "width", "vx", "vy")
+_MAX_SIZE = 30.0  # m
+_MAX_INSTANCE = 2**24  # float32 holds every integer up to this exactly
+# A pose's rotation entries lie in [-1, 1], its translation within SUMO's coordinate range, the last row is fixed.
+_POSE_BOUND = np.array([[1, 1, 1, 1e7], [1, 1, 1, 1e7], [1, 1, 1, 1e7], [0, 0, 0, 1]], np.float64)
+
+
+@dataclass(frozen=True)
+class Reward:
+    """Weights of the reward (see :class:`DriveEnv`)."""
+
+    progress: float = 1.0  # per metre along the route
+    jerk: float = 0.02  # per m/s³ of |jerk|, times dt
+    lateral: float = 0.05  # per m/s² of |lateral accel|, times dt
+    collision: float = -100.0
+    off_road: float = -50.0
+    goal: float = 50.0
+
+
+@dataclass(frozen=True)
+class EgoReadout:
+    """What the ego did over the last step (world frame; SI units)."""
+
+    x: float
+    y: float
+    yaw: float
+    speed: float
+    accel: float
+    yaw_rate: float
+    jerk: float
+    progress_m: float
+
+
+class DriveEnv(gym.Env):
+    """Drive the ego through a scenario's SUMO traffic, seen by its spinning LiDAR.
+
+    **Actions.** ``action="continuous"`` (default): ``Box([a_min, -δ_max], [a_max, δ_max])``, the
+    commanded acceleration (m/s²) and front-wheel angle (rad) of a kinematic bicycle
+    (:class:`~simlidar.envs.ego_control.KinematicBicycle`, limits from ``limits``: the wheel turns at
+    a bounded rate, the speed stays in [0, max]). Actions outside the box are **clipped** to it;
+    NaN or inf is **rejected** with ``ValueError``. The ego leaves SUMO's control: every step it is
+    placed where the model put it with ``vehicle.moveToXY(..., keepRoute=2)`` (SUMO maps it onto the
+    nearest lane when there is one, else places it freely, so it can leave the road) and SUMO's
+    other road users react to it as to any vehicle. ``action="meta"``: ``Discrete(5)``
+    (:class:`~simlidar.envs.ego_control.MetaAction`: keep lane, change left, change right, faster,
+    slower by 2 m/s); SUMO's own driver models execute them (``changeLane``, ``setSpeed``), so SUMO's
+    safety rules still apply to the ego.
+
+    **Observation** (a ``Dict``; shapes and bounds exact, float32 unless said):
+
+    - ``lidar`` (C, H, W): the sweep that ended at this step, channels range (m, 0 where no
+      return), intensity [0, 1], valid {0, 1}, then with ``oracle_points`` class (Semantic id) and
+      instance (track id). H x W is the sensor's (hdl32e: 32 x 2048 on the default scenario).
+    - ``points`` (H, W, 3), only with ``points=True``: each return in the sensor frame at the sweep's end.
+    - ``ego`` (4,): speed (m/s), yaw rate (rad/s), longitudinal acceleration (m/s²), route progress (m).
+    - ``pose`` (4, 4) float64: sensor -> world at the sweep's end (localisation).
+    - ``map`` (5, n, n) {0, 1}: drivable area, lane centre lines, lane boundaries, crossings,
+      sidewalks, ``map_size_m`` square around the ego at ``map_resolution_m``, docs/conventions.md's
+      BEV grid in the ego's levelled frame (row 0 forward, column 0 left).
+    - ``objects`` (K, 9), only with ``oracle_objects``: the K nearest actors within the ROI, columns
+      valid, class (Semantic), x, y (m, ego frame), yaw (rad, ego frame), length, width (m), vx, vy
+      (m/s, ego frame); unused rows zero.
+
+    **Reward** per step (weights :class:`Reward`): ``progress · Δs − dt · (jerk · |j| + lateral · |a_lat|)``,
+    plus ``collision`` on a collision, ``off_road`` on leaving the road, ``goal`` at the route's end.
+    Δs is the metres gained along the route's centre line, j the jerk of the longitudinal
+    acceleration, a_lat = v · yaw rate.
+
+    **Termination.** ``terminated`` when the ego box overlaps an actor's box (``info["collision"]``),
+    when a footprint corner mounts a kerb or leaves the road for a sidewalk, verge or building plot
+    (``info["off_road"]``: the static world's kerbs and buildings lie only there), when SUMO removes
+    the ego, or when the route's end is within 5 m (``info["goal"]``). ``truncated`` at the scenario's
+    ``duration`` (or ``time_limit_s``).
+
+    **Seeding.** ``reset(seed=s)`` draws the episode seed from ``self.np_random``: SUMO's traffic, the
+    ego's random route and every sensor effect follow it, so the same seed and actions give the same
+    episode, observation for observation.
+
+    **One simulation per process.** libsumo runs one SUMO per process: several ``DriveEnv`` may be
+    made, but one episode runs at a time; resetting one ends the episode another was running, whose
+    next ``step`` raises ``RuntimeError`` saying so. Run several at once with
+    :func:`simlidar.envs.make_vector_env` (subprocesses).
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+
+    def __init__(
+        self,
+        scenario: str | Path | Scenario | None = None,
+        *,
+        action: Literal["continuous", "meta"] = "continuous",
+        oracle_objects: bool = False,
+        oracle_points: bool = False,
+        points: bool = False,
+        max_objects: int = 64,
+        map_size_m: float = 64.0,
+        map_resolution_m: float = 0.5,
+        time_limit_s: float | None = None,
+        limits: BicycleLimits = BicycleLimits(),
+        reward: Reward = Reward(),
+        render_mode: str | None = None,
+        ideal: bool = False,
+        threads: int = 1,
+        cache_dir: str | Path | None = None,
+    ) -> None:
+        if action not in ("continuous", "meta"):
+            raise ValueError(f"action must be 'continuous' or 'meta', got {action!r}")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
+        self.scenario = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+        self.action_kind = action
+        self.oracle_objects, self.oracle_points, self.points = oracle_objects, oracle_points, points
+        self.max_objects = max_objects
+        self.map_size_m, self.map_resolution_m = map_size_m, map_resolution_m
+        self.time_limit_s = self.scenario.duration if time_limit_s is None else time_limit_s
+        self.limits, self.weights = limits, reward
+        self.render_mode = render_mode
+        self._world_args = {"threads": threads, "ideal": ideal, "cache_dir": cache_dir}
+        self.world: ClosedLoopWorld | None = None
+
+        from ..generate import scenario_spec
+
+        self.sensor = spec = scenario_spec(self.scenario)
+        h, w = spec.shape
+        channels = 5 if oracle_points else 3
+        lo = np.zeros((channels, h, w), np.float32)
+        hi = np.empty((channels, h, w), np.float32)
+        hi[0], hi[1], hi[2] = spec.max_range, 1.0, 1.0
+        if oracle_points:
+            hi[3], hi[4] = max(Semantic), _MAX_INSTANCE
+        n = round(map_size_m / map_resolution_m)
+        obs = {
+            "lidar": spaces.Box(lo, hi, dtype=np.float32),
+            "ego": spaces.Box(
+                np.array([0.0, -_MAX_YAW_RATE, -_MAX_ACCEL, 0.0], np.float32),
+                np.array([_MAX_SPEED, _MAX_YAW_RATE, _MAX_ACCEL, _MAX_PROGRESS], np.float32),
+                dtype=np.float32,
+            ),
+            "pose": spaces.Box(-_POSE_BOUND, _POSE_BOUND, dtype=np.float64),
+            "map": spaces.Box(0.0, 1.0, (5, n, n), np.float32),
+        }
+        if points:
+            obs["points"] = spaces.Box(-spec.max_range, spec.max_range, (h, w, 3), np.float32)
+        if oracle_objects:
+            half = self.scenario.roi
+            row_lo = np.array([0, 0, -half, -half, -np.pi, 0, 0, -_MAX_SPEED, -_MAX_SPEED], np.float32)
+            row_hi = np.array([1, max(Semantic), half, half, np.pi, _MAX_SIZE, _MAX_SIZE, _MAX_SPEED, _MAX_SPEED], np.float32)
+            obs["objects"] = spaces.Box(
+                np.tile(row_lo, (max_objects, 1)), np.tile(row_hi, (max_objects, 1)), dtype=np.float32
+            )
+        self.observation_space = spaces.Dict(obs)
+        if action == "continuous":
+            self.action_space = spaces.Box(
+                np.array([limits.accel_mps2[0], -limits.steer_rad], np.float32),
+                np.array([limits.accel_mps2[1], limits.steer_rad], np.float32),
+                dtype=np.float32,
+            )
+        else:
+            self.action_space = spaces.Discrete(len(MetaAction))
+        self._snap: Snapshot | None = None
+        self._bicycle: KinematicBicycle | None = None
+        self._ego: BicycleState | None = None
+        self._readout: EgoReadout | None = None
+        self._target_speed = 0.0
+        self._t0 = 0.0
+
+    # -- Gymnasium API -------------------------------------------------------------------------
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        if self.world is None:
+            self.world = ClosedLoopWorld(self.scenario, **self._world_args)
+        episode_seed = int(self.np_random.integers(0, 2**31 - 1))
+        snap = self.world.begin(episode_seed)
+        ego = snap.state.ego
+        self._t0 = snap.state.time
+        speed = float(np.linalg.norm(ego.velocity[:2]))
+        self._ego = BicycleState(float(ego.center[0]), float(ego.center[1]), ego.yaw, speed)
+        self._bicycle = KinematicBicycle(float(ego.size[0]), self.limits)
+        self._target_speed = speed
+        if self.action_kind == "continuous":
+            libsumo.vehicle.setSpeedMode(self.world.ego_id, 0)  # SUMO no longer brakes or yields for it
+            libsumo.vehicle.setLaneChangeMode(self.world.ego_id, 0)
+        self._readout = EgoReadout(self._ego.x, self._ego.y, ego.yaw, speed, 0.0, 0.0, 0.0, 0.0)
+        lengths = {v.name: v.length for v in self.scenario.vtypes}
+        self._events = EventPlayer(self.scenario.events, self.world.route, lengths)
+        self._snap = snap
+        return self._observation(snap), self._info(snap, collision=False, off_road=False, goal=False)
+
+    def step(self, action):
+        if self._snap is None or self.world is None:
+            raise RuntimeError("DriveEnv.step before reset (or after close)")
+        before = self._snap.state.ego.pose
+        if self.action_kind == "continuous":
+            self._drive(self._continuous(action))
+        else:
+            self._meta(action)
+        r = self._readout
+        self._events.step(self._snap.state.time - self._t0 + FRAME_PERIOD, r.progress_m, r.speed)
+        snap = self.world.advance(before)
+        state = snap.state
+        if state.ego is None:  # SUMO took the ego off the network (route end, teleport)
+            self._snap = snap
+            info = self._info(snap, collision=False, off_road=False, goal=False)
+            info["ego_removed"] = True
+            return self._last_obs, 0.0, True, False, info
+        prev = self._readout
+        yaw_rate = float(_wrap(state.ego.yaw - prev.yaw)) / FRAME_PERIOD
+        speed = float(np.linalg.norm(state.ego.velocity[:2])) if self.action_kind == "meta" else self._ego.speed
+        accel = (speed - prev.speed) / FRAME_PERIOD
+        progress, _ = self.world.route.project(state.ego.center[:2], prev.progress_m)
+        progress = max(progress, prev.progress_m)
+        self._readout = readout = EgoReadout(
+            float(state.ego.center[0]), float(state.ego.center[1]), state.ego.yaw, speed, accel, yaw_rate,
+            (accel - prev.accel) / FRAME_PERIOD, progress,
+        )  # fmt: skip
+        collision = self._collides(snap)
+        off_road = self._off_road(state.ego)
+        goal = progress >= self.world.route.length - 5.0
+        w = self.weights
+        reward = w.progress * (progress - prev.progress_m) - FRAME_PERIOD * (
+            w.jerk * abs(readout.jerk) + w.lateral * abs(speed * yaw_rate)
+        )
+        reward += w.collision * collision + w.off_road * off_road + w.goal * goal
+        terminated = bool(collision or off_road or goal)
+        truncated = not terminated and state.time - self._t0 >= self.time_limit_s - 1e-6
+        self._snap = snap
+        return self._observation(snap), float(reward), terminated, bool(truncated), self._info(snap, collision, off_road, goal)
+
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        if self._snap is None or self.world is None:
+            raise RuntimeError("DriveEnv.render before reset")
+        return render_bev(self._snap, self.world, self._readout)
+
+    def close(self) -> None:
+        if self.world is not None:
+            self.world.close()
+            self.world = None
+        self._snap = None
+
+    # -- control -------------------------------------------------------------------------------
+
+    def _continuous(self, action) -> np.ndarray:
+        a = np.asarray(action, dtype=np.float64).reshape(-1)
+        if a.shape != (2,):
+            raise ValueError(f"action must be [acceleration m/s², steering rad], got shape {np.shape(action)}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"action holds NaN or inf: {a.tolist()}")
+        return np.clip(a, self.action_space.low, self.action_space.high)
+
+    def _drive(self, action: np.ndarray) -> None:
+        self._ego = ego = self._bicycle.step(self._ego, float(action[0]), float(action[1]), FRAME_PERIOD)
+        x, y, angle = center_to_sumo(ego.x, ego.y, ego.yaw, self._bicycle.length / 2.0)
+        vid = self.world.ego_id
+        libsumo.vehicle.moveToXY(vid, "", -1, float(x), float(y), float(angle), keepRoute=2)
+        libsumo.vehicle.setSpeed(vid, ego.speed)  # what SUMO's followers see as its speed
+
+    def _meta(self, action) -> None:
+        a = np.asarray(action)
+        if a.size != 1 or not np.isfinite(a).all() or int(a) != a or not self.action_space.contains(int(a)):
+            raise ValueError(f"meta action must be an integer in [0, {len(MetaAction)}), got {action!r}")
+        act = MetaAction(int(a))
+        vid = self.world.ego_id
+        if act in (MetaAction.CHANGE_LEFT, MetaAction.CHANGE_RIGHT):
+            lane = libsumo.vehicle.getLaneIndex(vid)
+            target = lane + (1 if act == MetaAction.CHANGE_LEFT else -1)
+            edge = libsumo.vehicle.getRoadID(vid)
+            if not edge.startswith(":") and 0 <= target < libsumo.edge.getLaneNumber(edge):
+                libsumo.vehicle.changeLane(vid, target, 3.0)
+        elif act in (MetaAction.FASTER, MetaAction.SLOWER):
+            step = 2.0 if act == MetaAction.FASTER else -2.0
+            self._target_speed = float(np.clip(self._readout.speed + step, 0.0, self.limits.max_speed_mps))
+            libsumo.vehicle.setSpeed(vid, self._target_speed)
+
+    # -- checks --------------------------------------------------------------------------------
+
+    def _ego_box(self, ego) -> np.ndarray:
+        return np.array([ego.center[0], ego.center[1], ego.size[0], ego.size[1], ego.yaw])
+
+    def _collides(self, snap: Snapshot) -> bool:
+        state = snap.state
+        if not len(state):
+            return False
+        boxes = np.column_stack([state.center[:, :2], state.size[:, :2], state.yaw])
+        return bool(bev_boxes_overlap(self._ego_box(state.ego)[None], boxes).any())
+
+    def _off_road(self, ego) -> bool:
+        c, s = math.cos(ego.yaw), math.sin(ego.yaw)
+        hl, hw = ego.size[0] / 2.0, ego.size[1] / 2.0
+        corners = ego.center[:2] + np.array([[hl, hw], [hl, -hw], [-hl, -hw], [-hl, hw]]) @ np.array([[c, s], [-s, c]])
+        bits = self.world.map.area_bits(corners)
+        return bool(np.any((bits & (AreaBit.DRIVABLE | AreaBit.CROSSING)) == 0))
+
+    # -- observation ---------------------------------------------------------------------------
+
+    def _observation(self, snap: Snapshot) -> dict[str, np.ndarray]:
+        state, sweep, r = snap.state, snap.sweep, self._readout
+        space = self.observation_space
+        lidar = np.zeros(space["lidar"].shape, np.float32)
+        lidar[0], lidar[1], lidar[2] = sweep.range, sweep.intensity, sweep.valid
+        if self.oracle_points:
+            lidar[3], lidar[4] = sweep.label, np.minimum(sweep.instance, _MAX_INSTANCE)
+        ego_vec = np.array([r.speed, r.yaw_rate, r.accel, r.progress_m], np.float32)
+        levelled = pose_from_xyz_yaw(state.ego.center[0], state.ego.center[1], 0.0, state.ego.yaw)
+        obs = {
+            "lidar": np.clip(lidar, space["lidar"].low, space["lidar"].high),
+            "ego": np.clip(ego_vec, space["ego"].low, space["ego"].high),
+            "pose": np.clip(np.asarray(sweep.pose, np.float64), -_POSE_BOUND, _POSE_BOUND),
+            "map": self.world.map.rasterize(levelled, self.map_size_m, self.map_resolution_m),
+        }
+        if self.points:
+            obs["points"] = np.clip(sweep.xyz, -self.sensor.max_range, self.sensor.max_range).astype(np.float32)
+        if self.oracle_objects:
+            obs["objects"] = self._objects(state)
+        self._last_obs = obs
+        return obs
+
+    def _objects(self, state) -> np.ndarray:
+        out = np.zeros((self.max_objects, len(_OBJECT_COLUMNS)), np.float32)
+        ego = state.ego
+        c, s = math.cos(ego.yaw), math.sin(ego.yaw)
+        rel = state.center[:, :2] - ego.center[:2]
+        local = rel @ np.array([[c, -s], [s, c]])  # world offsets -> ego frame
+        half = self.scenario.roi
+        inside = np.flatnonzero(np.all(np.abs(local) < half, axis=1))
+        inside = inside[np.argsort(np.linalg.norm(local[inside], axis=1), kind="stable")][: self.max_objects]
+        v = state.velocity[inside, :2] @ np.array([[c, -s], [s, c]])
+        rows = np.column_stack([
+            np.ones(len(inside)), state.semantic[inside], local[inside], _wrap(state.yaw[inside] - ego.yaw),
+            np.minimum(state.size[inside, :2], _MAX_SIZE), np.clip(v, -_MAX_SPEED, _MAX_SPEED),
+        ])  # fmt: skip
+        out[: len(inside)] = rows
+        return out
+
+    def _info(self, snap: Snapshot, collision: bool, off_road: bool, goal: bool) -> dict[str, Any]:
+        state, r = snap.state, self._readout
+        ttc = math.inf
+        if state.ego is not None and len(state):
+            boxes = np.column_stack([state.center[:, :2], state.size[:, :2], state.yaw])
+            heading = np.array([math.cos(state.ego.yaw), math.sin(state.ego.yaw)])
+            ttc = min_time_to_collision(self._ego_box(state.ego), heading * r.speed, boxes, state.velocity[:, :2])
+        return {
+            "time": state.time - self._t0,
+            "ego": r,
+            "collision": bool(collision),
+            "off_road": bool(off_road),
+            "goal": bool(goal),
+            "ttc_s": float(ttc),
+            "route_length_m": self.world.route.length if self.world.route is not None else 0.0,
+        }
+
+
+def _wrap(a):
+    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi

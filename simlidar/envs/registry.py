@@ -1,0 +1,43 @@
+"""Environment ids: one continuous and one meta-action id per shipped scenario, and vector envs."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+
+from ..scenario import DEFAULT_SCENARIO, shipped_scenarios
+
+__all__ = ["env_id", "env_ids", "make_vector_env", "register_all"]
+
+NAMESPACE = "simlidar"
+_ENTRY = "simlidar.envs.drive:DriveEnv"
+
+
+def env_id(scenario: str, action: str = "continuous") -> str:
+    """The id of a shipped scenario's env: ``urban-grid`` -> ``simlidar/UrbanDrive-v0`` (the default's
+    historical name), others CamelCase; ``action="meta"`` adds ``Meta``."""
+    name = "UrbanDrive" if scenario == DEFAULT_SCENARIO else "".join(p.capitalize() for p in scenario.split("-"))
+    return f"{NAMESPACE}/{name}{'Meta' if action == 'meta' else ''}-v0"
+
+
+def env_ids() -> dict[str, str]:
+    """Every registered id -> its scenario name."""
+    return {env_id(s, a): s for s in shipped_scenarios() for a in ("continuous", "meta")}
+
+
+def register_all() -> None:
+    """Register every shipped scenario's ids (idempotent). Episodes end at the scenario's duration."""
+    for eid, scenario in env_ids().items():
+        if eid in gym.registry:
+            continue
+        action = "meta" if eid.endswith("Meta-v0") else "continuous"
+        gym.register(eid, entry_point=_ENTRY, kwargs={"scenario": scenario, "action": action})
+
+
+def make_vector_env(env: str, num_envs: int, **kwargs) -> gym.vector.AsyncVectorEnv:
+    """``num_envs`` copies of registered env ``env``, each in its own subprocess (libsumo runs one
+    simulation per process). Keyword arguments go to every copy's constructor."""
+    if num_envs < 1:
+        raise ValueError(f"num_envs must be at least 1, got {num_envs}")
+    if env not in gym.registry:
+        raise ValueError(f"unknown env id {env!r} (known: {', '.join(sorted(env_ids()))})")
+    return gym.vector.AsyncVectorEnv([lambda: gym.make(env, **kwargs) for _ in range(num_envs)], context="spawn")

@@ -1,0 +1,194 @@
+"""One scenario's world, run closed loop: built once, its SUMO traffic restarted every episode.
+
+The road network, static world (Embree BVH), map layers, LiDAR and actor meshes are made when the
+world is created and reused by every episode; an episode only writes fresh SUMO inputs for its
+seed (a fraction of a second) and runs them. Episodes keep the scenario's network (its own seed
+generates it) and vary everything else with the episode seed: traffic, the ego's random route,
+world furniture placement stays, sensor effects.
+
+libsumo holds one simulation per process, so one episode runs per process at a time: worlds may
+coexist, and starting an episode in one ends the episode another was running; that one's next
+:meth:`ClosedLoopWorld.advance` raises ``RuntimeError`` saying so. Parallel worlds run in
+subprocesses (:func:`simlidar.envs.make_vector_env`).
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import libsumo
+import numpy as np
+
+from ..actor_meshes import ActorMeshes
+from ..generate import scenario_spec
+from ..geometry import interpolate
+from ..labels import TrackRegistry
+from ..lidar import ActorPoses, SpinningLidar
+from ..scenario import FRAME_PERIOD, NetworkFile, Scenario
+from ..sensor import Effects
+from ..sweep import Sweep
+from ..traffic import SumoInputs, TrafficSim, TrafficState, build_inputs
+from ..world import MapLayers, load_map_layers, load_static_world
+from .route import RoutePath
+
+__all__ = ["ClosedLoopWorld", "Snapshot"]
+
+_running: ClosedLoopWorld | None = None  # the world whose episode holds this process's SUMO
+
+# An ego SUMO has not inserted by then (its departure lane blocked) ends the reset with an error.
+_EGO_WAIT_S = 10.0
+
+
+@dataclass(frozen=True, eq=False)
+class Snapshot:
+    """The world at one 0.1 s step: the traffic (ego excluded from its arrays), track ids (N,),
+    box sizes of the meshes (N, 3), and the sweep that ended at this instant (None when not scanned)."""
+
+    state: TrafficState
+    tracks: np.ndarray
+    sizes: np.ndarray
+    sweep: Sweep | None
+
+
+class ClosedLoopWorld:
+    """Network, static world, map and LiDAR of ``scenario``; :meth:`begin` starts an episode."""
+
+    def __init__(
+        self, scenario: Scenario, *, threads: int = 1, ideal: bool = False, cache_dir: str | Path | None = None
+    ) -> None:
+        self.scenario = scenario
+        self.ideal = ideal
+        self._tmp = Path(tempfile.mkdtemp(prefix="simlidar-env-"))
+        try:
+            base = build_inputs(scenario, self._tmp / "base")
+            self.network = base.network
+            self.spec = scenario_spec(scenario)
+            world = load_static_world(self.network, seed=scenario.seed, cache_dir=cache_dir)
+            self.map: MapLayers = load_map_layers(self.network, cache_dir=cache_dir)
+            self.lidar = SpinningLidar(self.spec, world.mesh, threads=threads)
+        except BaseException:
+            shutil.rmtree(self._tmp, ignore_errors=True)
+            raise
+        self.meshes = ActorMeshes(self.lidar, scenario.vtypes, salt=scenario.name)
+        self.sim: TrafficSim | None = None
+        self.preempted = False
+        self.inputs: SumoInputs | None = None
+        self.route: RoutePath | None = None
+        self._episode = 0
+        self._seed = 0
+        self._step = 0
+        self._registry = TrackRegistry()
+        self._last: tuple[TrafficState, np.ndarray, np.ndarray] | None = None  # state, tracks, poses
+
+    # -- episodes ------------------------------------------------------------------------------
+
+    def begin(self, seed: int) -> Snapshot:
+        """Start an episode of ``seed``: SUMO warmed up, the ego inserted; its first snapshot."""
+        global _running
+        self.end()
+        other = _running
+        if other is not None and other is not self:
+            other.end()
+            other.preempted = True
+        self._episode += 1
+        directory = self._tmp / f"episode-{self._episode}"
+        episode = replace(self.scenario.with_seed(seed), network=NetworkFile(self.network))
+        self.inputs = build_inputs(episode, directory)
+        self.sim = TrafficSim(self.inputs)
+        _running, self.preempted = self, False
+        self._seed, self._step = seed, 0
+        self._registry = TrackRegistry()
+        self._last = None
+        self.meshes.new_sequence()
+        self.sim.advance_to(self.inputs.warmup)
+        state = self.sim.state()
+        waited = 0.0
+        while state.ego is None and waited < _EGO_WAIT_S:
+            state = self.sim.step()
+            waited += FRAME_PERIOD
+        if state.ego is None:
+            self.end()
+            raise RuntimeError(f"scenario {self.scenario.name}, seed {seed}: SUMO did not insert the ego")
+        self.route = self._route_path(self.inputs.ego_route, state)
+        return self._snapshot(state, None, scan=True)
+
+    def advance(self, ego_pose_before: np.ndarray | None, scan: bool = True) -> Snapshot:
+        """SUMO's next 0.1 s (the caller has moved the ego), with the sweep over it."""
+        if self.sim is None:
+            if self.preempted:
+                raise RuntimeError(
+                    "another simlidar env in this process started an episode, which ended this one (libsumo runs "
+                    "one simulation per process): reset this env, or run envs in parallel with make_vector_env"
+                )
+            raise RuntimeError("no episode running: call begin() first")
+        self._step += 1
+        return self._snapshot(self.sim.step(), ego_pose_before, scan)
+
+    def end(self) -> None:
+        """Stop the running episode, if any (SUMO closed, its inputs deleted)."""
+        global _running
+        if self.sim is not None:
+            self.sim.close()
+            self.sim = None
+        if _running is self:
+            _running = None
+        if self.inputs is not None:
+            shutil.rmtree(self.inputs.directory, ignore_errors=True)
+            self.inputs = None
+
+    def close(self) -> None:
+        self.end()
+        shutil.rmtree(self._tmp, ignore_errors=True)
+
+    @property
+    def ego_id(self) -> str:
+        return self.scenario.ego.id
+
+    # -- internals -----------------------------------------------------------------------------
+
+    def _snapshot(self, state: TrafficState, ego_pose_before: np.ndarray | None, scan: bool) -> Snapshot:
+        tracks = self._registry(state)
+        index, sizes, poses = self.meshes(state)
+        sweep = None
+        if scan and state.ego is not None:
+            sweep = self._sweep(state, tracks, index, poses, ego_pose_before)
+        self._last = (state, tracks, poses)
+        return Snapshot(state, tracks, sizes, sweep)
+
+    def _sweep(self, state, tracks, index, poses, ego_pose_before) -> Sweep:
+        """The rotation that ends now, ego and actors interpolated over it (the rolling shutter)."""
+        spec = self.spec
+        ego = state.ego
+        back = 1.0 - spec.period / FRAME_PERIOD  # the sweep spans the last `period` s before now
+        ego_start = ego.pose if ego_pose_before is None or ego.jumped else interpolate(ego_pose_before, ego.pose, back)
+        start = poses.copy()
+        if self._last is not None and len(self._last[1]):
+            _, last_tracks, last_poses = self._last
+            order = np.argsort(last_tracks)
+            pos = np.clip(np.searchsorted(last_tracks[order], tracks), 0, len(order) - 1)
+            seen = (last_tracks[order[pos]] == tracks) & ~state.jumped
+            start[seen] = interpolate(last_poses[order[pos[seen]]], poses[seen], back)
+        near = np.flatnonzero(np.linalg.norm(state.center[:, :2] - ego.center[:2], axis=1) <= spec.max_range + 20.0)
+        actors = ActorPoses(index[near], tracks[near], start[near], poses[near])
+        rng = np.random.default_rng([self._seed, self._step])
+        effects = Effects.ideal() if self.ideal else Effects()
+        return self.lidar.sweep(
+            spec.sensor_pose(ego_start), spec.sensor_pose(ego.pose), state.time, actors, effects=effects, rng=rng
+        )
+
+    def _route_path(self, edges: tuple[str, ...], state: TrafficState) -> RoutePath:
+        """The ego route's centre line: per edge the lane the ego may use (the first that allows its vClass)."""
+        vclass = state.ego.vclass
+        points = []
+        for edge in edges:
+            lanes = [f"{edge}_{i}" for i in range(libsumo.edge.getLaneNumber(edge))]
+            usable = [lane for lane in lanes if not libsumo.lane.getAllowed(lane) or vclass in libsumo.lane.getAllowed(lane)]
+            shape = np.asarray(libsumo.lane.getShape((usable or lanes)[0]), dtype=np.float64)[:, :2]
+            points.extend(shape)
+        path = RoutePath.from_points(np.asarray(points))
+        # start the route at the ego: drop what lies behind its position on the first edge
+        s0, _ = path.project(state.ego.center[:2], 0.0, behind=0.0, ahead=path.length)
+        return RoutePath.from_points(np.vstack([path.point_at(s0), path.points[path.s > s0]]))
