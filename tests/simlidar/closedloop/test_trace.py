@@ -1,0 +1,42 @@
+"""EpisodeTrace: shapes checked on construction, derived jerk and lateral acceleration."""
+
+import numpy as np
+import pytest
+
+
+def test_derived_jerk_and_lateral_accel(make_trace):
+    trace = make_trace(
+        accel=[0.0, 0.0, 1.0, 1.0, -1.0],  # steps of 1 and -2 m/s^2 over 0.1 s
+        yaw_rate=[0.0, 0.1, 0.2, -0.3, 0.0],
+    )
+    assert trace.steps == 5
+    np.testing.assert_allclose(trace.jerk, [0.0, 10.0, 0.0, -20.0])
+    np.testing.assert_allclose(trace.lateral_accel, [0.0, 1.0, 2.0, -3.0, 0.0])
+    assert make_trace(steps=1).jerk.shape == (0,)
+
+
+def test_arrays_are_copied_and_read_only(make_trace):
+    speed = np.full(5, 10.0)
+    trace = make_trace(speed=speed)
+    speed[0] = 0.0
+    assert trace.speed[0] == 10.0
+    with pytest.raises(ValueError, match="read-only"):
+        trace.speed[0] = 1.0
+
+
+@pytest.mark.parametrize(
+    ("overrides", "message"),
+    [
+        ({"time": np.zeros((0,))}, r"time must have shape \(T,\) with T >= 1"),
+        ({"speed": np.zeros(4)}, r"speed must have shape \(5,\) \(T = 5 steps\), got \(4,\)"),
+        ({"ego_xy": np.zeros((5, 3))}, r"ego_xy must have shape \(5, 2\)"),
+        ({"collided": np.zeros(5)}, "collided must be a bool array"),
+        ({"accel": [0.0, np.nan, 0.0, 0.0, 0.0]}, "accel must be finite"),
+        ({"min_ttc_s": [np.inf, np.nan, 1.0, 1.0, 1.0]}, "min_ttc_s must be never NaN"),
+        ({"min_ttc_s": [np.inf, -1.0, 1.0, 1.0, 1.0]}, "min_ttc_s must be >= 0"),
+        ({"time": [0.0, 0.1, 0.1, 0.2, 0.3]}, "time must be strictly increasing"),
+    ],
+)
+def test_bad_traces_are_refused(make_trace, overrides, message):
+    with pytest.raises(ValueError, match=message):
+        make_trace(**overrides)
