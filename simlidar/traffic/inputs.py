@@ -26,7 +26,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from ..scenario import GeneratedNetwork, Scenario, ScenarioError
+from ..scenario_format import GeneratedNetwork, Scenario, ScenarioError
 from .demand import EGO_STREAM, generate_trips, random_stream, write_trips
 from .netgen import generate_network
 from .network_check import check_scenario_network

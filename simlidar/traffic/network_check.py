@@ -8,7 +8,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from ..scenario import GeneratedNetwork, Scenario, ScenarioError
+from ..scenario_format import GeneratedNetwork, Scenario, ScenarioError
 from .netgen import generate_network
 from .roadnet import RoadNet
 from .sumotools import SumoToolError

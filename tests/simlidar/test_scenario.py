@@ -4,6 +4,8 @@ that names the file, the key and what was expected."""
 from __future__ import annotations
 
 import re
+import subprocess
+import sys
 import textwrap
 
 import pytest
@@ -269,3 +271,15 @@ def test_spider_and_random_networks(tmp_path, layout):
     )
     s = load(write(tmp_path, text), known_sensors=KNOWN)
     assert s.network.layout.kind == layout.split('"')[1]
+
+
+def test_reading_without_the_network_imports_no_sumo(tmp_path):
+    # The format module alone reads a file whose route is not in the network; load refuses it.
+    path = write(tmp_path, BASE.replace('route = "random"', 'route = ["A0A1", "Q7Q8"]'))
+    code = (
+        "import sys; from simlidar import scenario, scenario_format; "
+        f"s = scenario_format.read({str(path)!r}, known_sensors={{'hdl32e'}}); assert s.ego.route[1] == 'Q7Q8'; "
+        "assert not any(m.startswith(('simlidar.traffic', 'libsumo', 'sumolib')) for m in sys.modules), sys.modules"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True)
+    assert "does not exist in the network" in error_of(path)
