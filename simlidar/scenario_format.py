@@ -28,24 +28,44 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
 
+from .closedloop.criteria import CRITERIA_KEYS, Criteria, RouteCompletion
+from .closedloop.events import (
+    EVENT_KINDS,
+    CutIn,
+    EventParams,
+    PedestrianCrossing,
+    RedLightRunner,
+    ScriptedEvent,
+    StoppedVehicle,
+    Trigger,
+)
+
 __all__ = [
     "DEFAULT_SCENARIO",
     "FINE_TYPES",
     "FRAME_PERIOD",
     "FUTURE_HORIZON",
+    "Criteria",
+    "CutIn",
     "Demand",
     "Ego",
     "GeneratedNetwork",
     "GridLayout",
     "Mount",
     "NetworkFile",
+    "PedestrianCrossing",
     "RandomLayout",
+    "RedLightRunner",
+    "RouteCompletion",
     "Scenario",
     "ScenarioError",
+    "ScriptedEvent",
     "SensorChoice",
     "SpiderLayout",
+    "StoppedVehicle",
     "SumoOptions",
     "Traffic",
+    "Trigger",
     "VType",
     "known_sensor_presets",
     "parse",
@@ -265,6 +285,8 @@ class Scenario:
     step_length: SUMO's step (0.1 s or 0.1/k); states come every :data:`FRAME_PERIOD`.
     roi:         side of the square region of interest around the ego.
     vtypes:      every fine type the scenario can use (defaults with its overrides applied).
+    criteria:    pass/fail checks of a closed-loop episode (none set by default).
+    events:      scripted events of a closed-loop episode, in the file's order (none by default).
     source:      the file it was read from (None for a scenario built in code).
     """
 
@@ -280,6 +302,8 @@ class Scenario:
     sensor: SensorChoice
     sumo: SumoOptions = SumoOptions()
     vtypes: tuple[VType, ...] = tuple(FINE_TYPES.values())
+    criteria: Criteria = field(default_factory=Criteria)
+    events: tuple[ScriptedEvent, ...] = ()
     description: str = ""
     source: Path | None = None
 
@@ -648,6 +672,116 @@ def _sumo(top: _Table) -> SumoOptions:
     return out
 
 
+def _criteria(top: _Table) -> Criteria:
+    t = top.table("criteria")
+    t.finish(CRITERIA_KEYS)  # unknown keys first: a misspelt criterion is never silently unchecked
+
+    def threshold(name: str) -> float | None:
+        return t.number(name, minimum=0.0, strict=True) if t.has(name) else None
+
+    route = None
+    if t.has("route_completion"):
+        r = t.table("route_completion")
+        r.finish({"distance_m", "within_s"})
+        route = RouteCompletion(
+            distance_m=r.number("distance_m", minimum=0.0, strict=True),
+            within_s=r.number("within_s", minimum=0.0, strict=True),
+        )
+    return Criteria(
+        no_collision=t.boolean("no_collision", False),
+        min_ttc_s=threshold("min_ttc_s"),
+        stay_on_road=t.boolean("stay_on_road", False),
+        route_completion=route,
+        max_jerk=threshold("max_jerk"),
+        max_lateral_accel=threshold("max_lateral_accel"),
+    )
+
+
+def _trigger(t: _Table, duration: float) -> Trigger:
+    t.finish({"time_s", "distance_m"})
+    if t.has("time_s") == t.has("distance_m"):
+        raise ScenarioError(f"{t.where}: {t.prefix}: expected exactly one of 'time_s' or 'distance_m'")
+    if t.has("distance_m"):
+        return Trigger("distance", t.number("distance_m", minimum=0.0))
+    time_s = t.number("time_s", minimum=0.0)
+    if time_s >= duration:  # it would never fire
+        raise t.fail("time_s", f"a time before the end of the episode (duration = {duration:g} s)", time_s)
+    return Trigger("time", time_s)
+
+
+def _side(t: _Table, default: str) -> Any:
+    return t.string("side", default, choices=("left", "right"))
+
+
+def _cut_in(t: _Table) -> CutIn:
+    d = CutIn()
+    return CutIn(
+        gap_m=t.number("gap_m", d.gap_m, minimum=0.0, strict=True),
+        speed_mps=t.number("speed_mps", d.speed_mps, minimum=0.0, strict=True),
+        side=_side(t, d.side),
+        vtype=t.string("vtype", d.vtype, choices=VEHICLE_TYPES),
+    )
+
+
+def _pedestrian_crossing(t: _Table) -> PedestrianCrossing:
+    d = PedestrianCrossing()
+    return PedestrianCrossing(
+        offset_m=t.number("offset_m", d.offset_m, minimum=0.0),
+        speed_mps=t.number("speed_mps", d.speed_mps, minimum=0.0, strict=True),
+        occluder=t.boolean("occluder", d.occluder),
+        side=_side(t, d.side),
+    )
+
+
+def _stopped_vehicle(t: _Table) -> StoppedVehicle:
+    return StoppedVehicle(vtype=t.string("vtype", StoppedVehicle().vtype, choices=VEHICLE_TYPES))
+
+
+def _red_light_runner(t: _Table) -> RedLightRunner:
+    d = RedLightRunner()
+    return RedLightRunner(
+        speed_mps=t.number("speed_mps", d.speed_mps, minimum=0.0, strict=True),
+        vtype=t.string("vtype", d.vtype, choices=VEHICLE_TYPES),
+        side=_side(t, d.side),
+    )
+
+
+# Each kind's parameters: their reader and their keys. The defaults are the dataclasses' own.
+_EVENT_PARAMS: Mapping[str, tuple[Callable[[_Table], EventParams], frozenset[str]]] = {
+    "cut-in": (_cut_in, frozenset({"gap_m", "speed_mps", "side", "vtype"})),
+    "pedestrian-crossing": (_pedestrian_crossing, frozenset({"offset_m", "speed_mps", "occluder", "side"})),
+    "stopped-vehicle": (_stopped_vehicle, frozenset({"vtype"})),
+    "red-light-runner": (_red_light_runner, frozenset({"speed_mps", "vtype", "side"})),
+}
+
+
+def _event(t: _Table, duration: float) -> ScriptedEvent:
+    kind = t.string("kind", choices=EVENT_KINDS)
+    reader, keys = _EVENT_PARAMS[kind]
+    t.finish({"kind", "trigger", "at_m"} | keys)
+    trigger = _trigger(_Table(t.required("trigger"), t.where, t.key("trigger")), duration)
+    # A time-triggered cut-in happens wherever the ego is; every other event has a place.
+    placed = kind != "cut-in" or trigger.kind == "distance"
+    at_m = t.number("at_m", minimum=0.0) if t.has("at_m") else None
+    if placed and at_m is None:
+        raise ScenarioError(
+            f"{t.where}: missing required key '{t.key('at_m')}' (where the {kind} happens, in metres along the "
+            "ego's route from its start)"
+        )
+    if not placed and at_m is not None:
+        raise t.fail(
+            "at_m", "no place for a cut-in triggered by time (it happens gap_m ahead of the ego, wherever it is)", at_m
+        )
+    return ScriptedEvent(trigger=trigger, params=reader(t), at_m=at_m)
+
+
+def _events(top: _Table, duration: float) -> tuple[ScriptedEvent, ...]:
+    raw = top.raw("events", [])
+    if not isinstance(raw, list):
+        raise top.fail("events", "an array of tables ([[events]])", raw)
+    return tuple(_event(_Table(item, top.where, f"events[{i}]"), duration) for i, item in enumerate(raw))
+
+
 _TOP_KEYS = {
     "name",
     "description",
@@ -662,6 +796,8 @@ _TOP_KEYS = {
     "sensor",
     "sumo",
     "vtypes",
+    "criteria",
+    "events",
 }
 
 
@@ -686,11 +822,14 @@ def parse(
     step_ms = step * 1000.0
     if abs(step_ms - round(step_ms)) > 1e-6 or round(step_ms) == 0 or 100 % round(step_ms) != 0:
         raise top.fail("step_length", "0.1 or 0.1/k s in whole milliseconds (0.1, 0.05, 0.025, 0.02, 0.01, ...)", step)
+    description = top.string("description", "")
+    seed = top.integer("seed", 0, minimum=0, maximum=2**31 - 1)
+    duration = top.number("duration", 60.0, minimum=0.0, strict=True)  # the events' time triggers need it
     return Scenario(
         name=name,
-        description=top.string("description", ""),
-        seed=top.integer("seed", 0, minimum=0, maximum=2**31 - 1),
-        duration=top.number("duration", 60.0, minimum=0.0, strict=True),
+        description=description,
+        seed=seed,
+        duration=duration,
         warmup=top.number("warmup", 30.0, minimum=0.0),
         step_length=round(step_ms) / 1000.0,
         roi=top.number("roi", 100.0, minimum=0.0, strict=True),
@@ -700,5 +839,7 @@ def parse(
         sensor=_sensor(top, base, known_sensors),
         sumo=_sumo(top),
         vtypes=_vtypes(top),
+        criteria=_criteria(top),
+        events=_events(top, duration),
         source=source,
     )

@@ -12,10 +12,18 @@ import pytest
 
 from simlidar.scenario import (
     DEFAULT_SCENARIO,
+    Criteria,
+    CutIn,
     GeneratedNetwork,
     GridLayout,
     NetworkFile,
+    PedestrianCrossing,
+    RedLightRunner,
+    RouteCompletion,
     ScenarioError,
+    ScriptedEvent,
+    StoppedVehicle,
+    Trigger,
     load,
     scenario_path,
     shipped_scenarios,
@@ -271,6 +279,176 @@ def test_spider_and_random_networks(tmp_path, layout):
     )
     s = load(write(tmp_path, text), known_sensors=KNOWN)
     assert s.network.layout.kind == layout.split('"')[1]
+
+
+# -- closed-loop criteria and scripted events ------------------------------------------------
+
+CLOSED_LOOP = """
+[criteria]
+no_collision = true
+min_ttc_s = 1.5
+stay_on_road = true
+route_completion = { distance_m = 150.0, within_s = 40.0 }
+max_jerk = 6
+max_lateral_accel = 3.5
+
+[[events]]
+kind = "cut-in"
+trigger = { time_s = 4.0 }
+gap_m = 8.0
+side = "right"
+
+[[events]]
+kind = "pedestrian-crossing"
+trigger = { distance_m = 30.0 }
+at_m = 60.0
+occluder = true
+
+[[events]]
+kind = "stopped-vehicle"
+trigger = { time_s = 0 }
+at_m = 120.0
+vtype = "truck"
+
+[[events]]
+kind = "red-light-runner"
+trigger = { distance_m = 25.0 }
+at_m = 200.0
+speed_mps = 15.0
+"""
+
+
+def test_criteria_and_events(tmp_path):
+    s = load(write(tmp_path, BASE + CLOSED_LOOP), known_sensors=KNOWN, check_network=False)
+    assert s.criteria == Criteria(
+        no_collision=True,
+        min_ttc_s=1.5,
+        stay_on_road=True,
+        route_completion=RouteCompletion(distance_m=150.0, within_s=40.0),
+        max_jerk=6.0,
+        max_lateral_accel=3.5,
+    )
+    assert [e.kind for e in s.events] == ["cut-in", "pedestrian-crossing", "stopped-vehicle", "red-light-runner"]
+    cut_in, crossing, stopped, runner = s.events
+    assert cut_in == ScriptedEvent(Trigger("time", 4.0), CutIn(gap_m=8.0, side="right"), at_m=None)
+    assert cut_in.params.speed_mps == 8.0 and cut_in.params.vtype == "car"  # the defaults
+    assert crossing == ScriptedEvent(Trigger("distance", 30.0), PedestrianCrossing(occluder=True), at_m=60.0)
+    assert (crossing.params.offset_m, crossing.params.speed_mps, crossing.params.side) == (3.5, 1.4, "right")
+    assert stopped == ScriptedEvent(Trigger("time", 0.0), StoppedVehicle(vtype="truck"), at_m=120.0)
+    assert runner == ScriptedEvent(Trigger("distance", 25.0), RedLightRunner(speed_mps=15.0), at_m=200.0)
+    # Only what is set is checked; a false flag is not a check.
+    flags = write(tmp_path, BASE + "[criteria]\nno_collision = false\nmax_jerk = 2.0\n")
+    assert load(flags, known_sensors=KNOWN, check_network=False).criteria.names == ("max_jerk",)
+
+
+def test_without_criteria_or_events_nothing_changes(tmp_path):
+    s = load(write(tmp_path, BASE), known_sensors=KNOWN, check_network=False)
+    assert s.criteria == Criteria() and s.criteria.names == () and s.events == ()
+    empty = load(write(tmp_path, "events = []\n" + BASE + "[criteria]\n"), known_sensors=KNOWN, check_network=False)
+    assert empty == s
+    assert all(load(name).events == () and load(name).criteria == Criteria() for name in ("urban-grid", "arterial"))
+
+
+EVENT = '[[events]]\nkind = "stopped-vehicle"\ntrigger = { time_s = 2.0 }\nat_m = 50.0\n'
+
+
+@pytest.mark.parametrize(
+    ("extra", "expected"),
+    [
+        (
+            "[criteria]\nmax_speed = 3.0\n",
+            "unknown key 'criteria.max_speed' (known keys here: max_jerk, max_lateral_accel, min_ttc_s, "
+            "no_collision, route_completion, stay_on_road)",
+        ),
+        ("[criteria]\nno_collision = 1\n", "criteria.no_collision: expected true or false, got 1"),
+        ("[criteria]\nmin_ttc_s = -1.0\n", "criteria.min_ttc_s: expected a number > 0, got -1.0"),
+        ("[criteria]\nmax_jerk = 0\n", "criteria.max_jerk: expected a number > 0, got 0"),
+        ("[criteria]\nmax_lateral_accel = '3'\n", "criteria.max_lateral_accel: expected a finite number > 0, got '3'"),
+        ("[criteria]\nmin_ttc_s = inf\n", "criteria.min_ttc_s: expected a finite number > 0, got inf"),
+        ("[criteria]\nroute_completion = 150\n", "criteria.route_completion: expected a table, got 150"),
+        (
+            "[criteria]\nroute_completion = { distance_m = 150.0 }\n",
+            "missing required key 'criteria.route_completion.within_s'",
+        ),
+        (
+            "[criteria]\nroute_completion = { distance_m = -1.0, within_s = 4.0 }\n",
+            "criteria.route_completion.distance_m: expected a number > 0, got -1.0",
+        ),
+        (
+            "[criteria]\nroute_completion = { distance = 1.0, within_s = 4.0 }\n",
+            "unknown key 'criteria.route_completion.distance' (known keys here: distance_m, within_s)",
+        ),
+        ("criteria = true\n", "criteria: expected a table, got True"),
+        ("[events]\nkind = 'cut-in'\n", "events: expected an array of tables ([[events]]), got {'kind': 'cut-in'}"),
+        ("events = [1]\n", "events[0]: expected a table, got 1"),
+        (
+            EVENT.replace("stopped-vehicle", "meteor"),
+            "events[0].kind: expected one of 'cut-in', 'pedestrian-crossing', 'red-light-runner', "
+            "'stopped-vehicle', got 'meteor'",
+        ),
+        (EVENT.replace('kind = "stopped-vehicle"\n', ""), "missing required key 'events[0].kind'"),
+        (
+            EVENT + "speed_mps = 3.0\n",
+            "unknown key 'events[0].speed_mps' (known keys here: at_m, kind, trigger, vtype)",
+        ),
+        (EVENT.replace("trigger = { time_s = 2.0 }\n", ""), "missing required key 'events[0].trigger'"),
+        (EVENT.replace("time_s = 2.0", "time_s = 2.0, distance_m = 5.0"), "events[0].trigger: expected exactly one"),
+        (EVENT.replace("time_s = 2.0", ""), "events[0].trigger: expected exactly one of 'time_s' or 'distance_m'"),
+        (EVENT.replace("time_s = 2.0", "at = 2.0"), "unknown key 'events[0].trigger.at'"),
+        (EVENT.replace("time_s = 2.0", "time_s = -1.0"), "events[0].trigger.time_s: expected a number >= 0, got -1.0"),
+        (
+            EVENT.replace("time_s = 2.0", "time_s = 10.0"),
+            "events[0].trigger.time_s: expected a time before the end of the episode (duration = 10 s), got 10.0",
+        ),
+        (
+            EVENT.replace("time_s = 2.0", "distance_m = 'far'"),
+            "events[0].trigger.distance_m: expected a finite number >= 0, got 'far'",
+        ),
+        ("[[events]]\nkind = 'stopped-vehicle'\ntrigger = { time_s = 2.0 }\n", "missing required key 'events[0].at_m'"),
+        (EVENT.replace("at_m = 50.0", "at_m = -5.0"), "events[0].at_m: expected a number >= 0, got -5.0"),
+        (EVENT + 'vtype = "tank"\n', "events[0].vtype: expected one of 'bus', 'car', 'motorcycle', 'truck'"),
+        (
+            "[[events]]\nkind = 'cut-in'\ntrigger = { distance_m = 20.0 }\n",
+            "missing required key 'events[0].at_m' (where the cut-in happens",
+        ),
+        (
+            "[[events]]\nkind = 'cut-in'\ntrigger = { time_s = 2.0 }\nat_m = 40.0\n",
+            "events[0].at_m: expected no place for a cut-in triggered by time",
+        ),
+        (
+            "[[events]]\nkind = 'cut-in'\ntrigger = { time_s = 2.0 }\ngap_m = 0.0\n",
+            "events[0].gap_m: expected a number > 0, got 0.0",
+        ),
+        (
+            "[[events]]\nkind = 'cut-in'\ntrigger = { time_s = 2.0 }\nside = 'up'\n",
+            "events[0].side: expected one of 'left', 'right', got 'up'",
+        ),
+        (
+            "[[events]]\nkind = 'cut-in'\ntrigger = { time_s = 2.0 }\noccluder = true\n",
+            "unknown key 'events[0].occluder' (known keys here: at_m, gap_m, kind, side, speed_mps, trigger, vtype)",
+        ),
+        (
+            "[[events]]\nkind = 'pedestrian-crossing'\ntrigger = { time_s = 2.0 }\nat_m = 9.0\noccluder = 'yes'\n",
+            "events[0].occluder: expected true or false, got 'yes'",
+        ),
+        (
+            "[[events]]\nkind = 'pedestrian-crossing'\ntrigger = { time_s = 2.0 }\nat_m = 9.0\noffset_m = -1\n",
+            "events[0].offset_m: expected a number >= 0, got -1",
+        ),
+        (
+            "[[events]]\nkind = 'red-light-runner'\ntrigger = { time_s = 2.0 }\nat_m = 9.0\nspeed_mps = 0\n",
+            "events[0].speed_mps: expected a number > 0, got 0",
+        ),
+        (
+            EVENT + EVENT.replace("at_m = 50.0", "at_m = true"),
+            "events[1].at_m: expected a finite number >= 0, got True",
+        ),
+    ],
+)
+def test_bad_criteria_and_events(tmp_path, extra, expected):
+    # Tables go after the base file's last table; top-level keys before its first.
+    message = error_of(write(tmp_path, BASE + extra if extra.startswith("[") else extra + BASE))
+    assert expected in message, message
 
 
 def test_reading_without_the_network_imports_no_sumo(tmp_path):
