@@ -104,6 +104,11 @@ class DriveEnv(gym.Env):
     the ego, or when the route's end is within 5 m (``info["goal"]``). ``truncated`` at the scenario's
     ``duration`` (or ``time_limit_s``).
 
+    **Info** (every step): ``time`` (s into the episode), ``ego`` (:class:`EgoReadout`), ``collision``,
+    ``off_road``, ``goal``, ``on_road`` (the footprint centre is on the road), ``ttc_s`` (constant-velocity
+    time to collision with the traffic, inf beyond 5 s), ``next_signal`` ((distance m, SUMO signal
+    state character) of the next traffic light on the ego's route, or None), ``route_length_m``.
+
     **Seeding.** ``reset(seed=s)`` draws the episode seed from ``self.np_random``: SUMO's traffic, the
     ego's random route and every sensor effect follow it, so the same seed and actions give the same
     episode, observation for observation.
@@ -373,8 +378,16 @@ class DriveEnv(gym.Env):
             boxes = np.column_stack([state.center[:, :2], state.size[:, :2], state.yaw])
             heading = np.array([math.cos(state.ego.yaw), math.sin(state.ego.yaw)])
             ttc = min_time_to_collision(self._ego_box(state.ego), heading * r.speed, boxes, state.velocity[:, :2])
+        on_road, signal = False, None
+        if state.ego is not None:
+            on_road = bool(self.world.map.area_bits(state.ego.center[:2]) & (AreaBit.DRIVABLE | AreaBit.CROSSING))
+            upcoming = libsumo.vehicle.getNextTLS(self.world.ego_id)
+            if upcoming:
+                signal = (float(upcoming[0][2]), str(upcoming[0][3]))
         return {
             "time": state.time - self._t0,
+            "on_road": on_road,
+            "next_signal": signal,
             "ego": r,
             "collision": bool(collision),
             "off_road": bool(off_road),

@@ -1,0 +1,106 @@
+"""The closed-loop report: ``report.json`` (the schema below), ``report.md`` and failure animations.
+
+``report.json``::
+
+    {"policy": str, "scenarios": [{"scenario": str, "episodes": int, "passed": int,
+       "criteria": {NAME: {"threshold": float, "passed": int, "worst": float}},
+       "collision_rate": float, "min_ttc_s": float, "mean_progress_m": float, "max_jerk": float}]}
+
+``passed`` counts episodes that met every criterion (per criterion: that met it); ``worst`` is the
+worst value over the episodes (the smallest for ``min_ttc_s``, the largest otherwise);
+``collision_rate`` the share of episodes with a collision or a kerb strike; ``min_ttc_s`` the
+smallest time to collision seen; ``max_jerk`` the largest |jerk| (m/s³). JSON has no infinity: a
+value that is infinite (no actor ever within reach, a route never completed) is written as null.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from ..io import atomic_write
+from .runner import EpisodeResult
+
+__all__ = ["scenario_summary", "write_report"]
+
+_SMALLER_IS_WORSE = {"min_ttc_s"}
+
+
+def _num(x: float) -> float | None:
+    return None if not math.isfinite(x) else round(float(x), 4)
+
+
+def scenario_summary(name: str, results: list[EpisodeResult]) -> dict:
+    """One scenario's entry of ``report.json``."""
+    criteria: dict[str, dict] = {}
+    for key in results[0].verdicts if results else ():
+        verdicts = [r.verdicts[key] for r in results]
+        pick = min if key in _SMALLER_IS_WORSE else max
+        criteria[key] = {
+            "threshold": _num(verdicts[0].threshold),
+            "passed": sum(v.passed for v in verdicts),
+            "worst": _num(pick(v.worst for v in verdicts)),
+        }
+    return {
+        "scenario": name,
+        "episodes": len(results),
+        "passed": sum(r.passed for r in results),
+        "criteria": criteria,
+        "collision_rate": _num(np.mean([r.trace.collided.any() for r in results])) if results else None,
+        "min_ttc_s": _num(min(float(r.trace.min_ttc_s.min()) for r in results)) if results else None,
+        "mean_progress_m": _num(np.mean([r.trace.progress_m[-1] for r in results])) if results else None,
+        "max_jerk": _num(max(float(np.abs(r.trace.jerk).max(initial=0.0)) for r in results)) if results else None,
+    }
+
+
+def _fmt(x) -> str:
+    return "—" if x is None else (f"{x:.2f}" if isinstance(x, float) else str(x))
+
+
+def _markdown(policy: str, summaries: list[dict], failures: dict[str, list[str]]) -> str:
+    lines = [f"# Closed-loop report: policy `{policy}`", ""]
+    lines += ["| scenario | passed | collision rate | min TTC (s) | mean progress (m) | max jerk (m/s³) |", "|---|---|---|---|---|---|"]
+    for s in summaries:
+        lines.append(
+            f"| {s['scenario']} | {s['passed']} / {s['episodes']} | {_fmt(s['collision_rate'])} | {_fmt(s['min_ttc_s'])} "
+            f"| {_fmt(s['mean_progress_m'])} | {_fmt(s['max_jerk'])} |"
+        )
+    for s in summaries:
+        lines += ["", f"## {s['scenario']}", "", "| criterion | threshold | passed | worst |", "|---|---|---|---|"]
+        for name, c in s["criteria"].items():
+            lines.append(f"| {name} | {_fmt(c['threshold'])} | {c['passed']} / {s['episodes']} | {_fmt(c['worst'])} |")
+        for gif in failures.get(s["scenario"], []):
+            lines += ["", f"![failure]({gif})"]
+    return "\n".join(lines) + "\n"
+
+
+def _save_gif(frames: np.ndarray, path: Path) -> None:
+    from PIL import Image
+
+    images = [Image.fromarray(f) for f in frames]
+    with atomic_write(path) as f:
+        images[0].save(f, format="GIF", save_all=True, append_images=images[1:], duration=200, loop=0)
+
+
+def write_report(out: str | Path, policy: str, results: dict[str, list[EpisodeResult]]) -> dict:
+    """Write ``out/report.json``, ``out/report.md`` and one GIF per failed episode; returns the JSON."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    summaries, failures = [], {}
+    for name, episodes in results.items():
+        summaries.append(scenario_summary(name, episodes))
+        for r in episodes:
+            if not r.passed and r.frames is not None:
+                gif = f"failures/{name.replace('/', '-')}-seed{r.seed}-{r.end}.gif"
+                (out / "failures").mkdir(exist_ok=True)
+                _save_gif(r.frames, out / gif)
+                failures.setdefault(name, []).append(gif)
+    report = {"policy": policy, "scenarios": summaries}
+    with atomic_write(out / "report.json") as f:
+        f.write((json.dumps(report, indent=2) + "\n").encode())
+    with atomic_write(out / "report.md") as f:
+        f.write(_markdown(policy, summaries, failures).encode())
+    return report

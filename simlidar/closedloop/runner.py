@@ -1,0 +1,103 @@
+"""Running a policy through a scenario's episodes and judging them by the scenario's criteria.
+
+Imports the environments (SUMO, Embree); the package's ``__init__`` does not import this module.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..scenario import GeneratedNetwork, Scenario
+from .criteria import CriterionResult, evaluate_criteria
+from .trace import EpisodeTrace
+
+__all__ = ["EpisodeResult", "mission_of", "run_episode", "run_scenario"]
+
+FRAME_EVERY = 2  # steps between the BEV frames kept for a failure's animation
+FRAMES_KEPT = 40  # the last 8 s of a failed episode
+_DEFAULT_SPEED_LIMIT = 13.89  # m/s, when the network is a file (its own limits vary by edge)
+
+
+@dataclass(frozen=True, eq=False)
+class EpisodeResult:
+    """One episode: its seed, how it ended, its trace, each criterion's verdict, and (for a failure)
+    BEV frames of its end (F, H, W, 3) uint8."""
+
+    scenario: str
+    seed: int
+    end: str  # "goal", "collision", "off_road", "ego_removed" or "time"
+    trace: EpisodeTrace
+    verdicts: dict[str, CriterionResult]
+    frames: np.ndarray | None
+
+    @property
+    def passed(self) -> bool:
+        return all(v.passed for v in self.verdicts.values())
+
+
+def mission_of(env) -> Any:
+    """The :class:`~simlidar.policies.Mission` of a reset :class:`~simlidar.envs.DriveEnv`."""
+    from ..policies import Mission
+
+    drive = env.unwrapped
+    sc: Scenario = drive.scenario
+    ego = sc.vtype(sc.ego.vtype)
+    limit = sc.network.speed if isinstance(sc.network, GeneratedNetwork) else _DEFAULT_SPEED_LIMIT
+    return Mission(drive.world.route, ego.length, ego.width, drive.limits, min(limit, drive.limits.max_speed_mps))
+
+
+def run_episode(env, policy, seed: int, keep_frames: bool = True) -> EpisodeResult:
+    """Reset ``env`` with ``seed`` and drive ``policy`` until the episode ends."""
+    obs, info = env.reset(seed=seed)
+    policy.reset(mission_of(env))
+    rows: list[tuple] = []
+    frames: list[np.ndarray] = []
+    end = "time"
+    step = 0
+    while True:
+        e = info["ego"]
+        rows.append((info["time"], e.x, e.y, e.yaw, e.speed, e.accel, e.yaw_rate, e.progress_m, info["ttc_s"],
+                     info["collision"] or info["off_road"], info["on_road"]))  # fmt: skip
+        if keep_frames and step % FRAME_EVERY == 0:
+            frames.append(env.render())
+            del frames[:-FRAMES_KEPT]
+        obs, _, terminated, truncated, info = env.step(policy.act(obs, info))
+        step += 1
+        if terminated or truncated:
+            if info.get("ego_removed"):
+                end = "ego_removed"
+            else:
+                end = next((k for k in ("collision", "off_road", "goal") if info[k]), "time")
+                e = info["ego"]
+                rows.append((info["time"], e.x, e.y, e.yaw, e.speed, e.accel, e.yaw_rate, e.progress_m,
+                             info["ttc_s"], info["collision"] or info["off_road"], info["on_road"]))  # fmt: skip
+                if keep_frames:
+                    frames.append(env.render())
+            break
+    cols = list(zip(*rows, strict=True))
+    trace = EpisodeTrace(
+        time=np.array(cols[0]), ego_xy=np.column_stack([cols[1], cols[2]]), ego_yaw=np.array(cols[3]),
+        speed=np.array(cols[4]), accel=np.array(cols[5]), yaw_rate=np.array(cols[6]), progress_m=np.array(cols[7]),
+        min_ttc_s=np.array(cols[8]), collided=np.array(cols[9], bool), on_road=np.array(cols[10], bool),
+    )  # fmt: skip
+    scenario = env.unwrapped.scenario
+    verdicts = evaluate_criteria(scenario.criteria, trace)
+    failed = not all(v.passed for v in verdicts.values())
+    kept = np.stack(frames[-FRAMES_KEPT:]) if keep_frames and failed and frames else None
+    return EpisodeResult(scenario.name, seed, end, trace, verdicts, kept)
+
+
+def run_scenario(scenario: Scenario, policy, episodes: int, seed: int, **env_kwargs) -> list[EpisodeResult]:
+    """``episodes`` episodes of ``scenario`` (seeds ``seed``, ``seed + 1``, ...) in one env."""
+    from ..envs import DriveEnv
+
+    # a policy may ask for more of the observation (a model needs the points): ``policy.env_options``
+    options = {"oracle_objects": True, **getattr(policy, "env_options", {}), **env_kwargs}
+    env = DriveEnv(scenario, render_mode="rgb_array", **options)
+    try:
+        return [run_episode(env, policy, seed + k) for k in range(episodes)]
+    finally:
+        env.close()

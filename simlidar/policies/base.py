@@ -1,0 +1,37 @@
+"""What a closed-loop policy is: an action from each observation, with the mission given at reset."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+
+from ..envs.ego_control import BicycleLimits
+from ..envs.route import RoutePath
+
+__all__ = ["Mission", "Policy"]
+
+
+@dataclass(frozen=True)
+class Mission:
+    """What a policy knows before an episode: the route to follow (world frame), the ego's box
+    length and width (m), its physical limits, and the speed limit it should keep (m/s)."""
+
+    route: RoutePath
+    ego_length: float
+    ego_width: float
+    limits: BicycleLimits
+    speed_limit: float
+
+
+@runtime_checkable
+class Policy(Protocol):
+    """``reset(mission)`` before each episode, then ``act(obs, info)`` -> a continuous action
+    ``[acceleration m/s², steering rad]`` every step (``info`` is the env's, from the same step)."""
+
+    name: str
+
+    def reset(self, mission: Mission) -> None: ...
+
+    def act(self, obs: dict[str, np.ndarray], info: dict[str, Any]) -> np.ndarray: ...

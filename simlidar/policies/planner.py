@@ -1,0 +1,121 @@
+"""A rule-based planner: pure pursuit along the route, IDM towards whatever blocks it.
+
+It plans on an :class:`Obstacles` list (road users in the ego frame, now and predicted): the
+oracle's from ground truth (``obs["objects"]`` with constant velocity), or a perception model's
+detections and forecasts (``mvfusenet.closedloop``), so that the same planner measures perception.
+
+Longitudinal control is the Intelligent Driver Model towards the nearest *blocker*: a road user
+inside the ego's corridor (its route, widened by both half-widths and a margin) now, one predicted
+to enter the corridor within 3 s at a place the ego reaches around then, or a red or yellow signal
+it can still stop for.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from .base import Mission
+from .steering import pure_pursuit
+
+__all__ = ["Obstacles", "RulePlanner", "oracle_obstacles"]
+
+_AHEAD_M = 70.0
+_MARGIN_M = 0.7  # lateral clearance added to the corridor
+_FUTURE_T = np.arange(1, 7) * 0.5  # s: predictions at 0.5 .. 3 s
+# IDM (Treiber et al. 2000) with city parameters
+_IDM_A, _IDM_B, _IDM_S0, _IDM_T = 2.0, 3.0, 3.0, 1.4
+_STOP_DECEL = 5.0  # a signal closer than v²/(2·this) is passed rather than braked for
+
+
+@dataclass(frozen=True)
+class Obstacles:
+    """Road users in the ego frame: centres ``xy`` (N, 2) m, ``length``/``width`` (N,) m, and
+    predicted centres ``future`` (N, T, 2) at ``times`` (T,) s from now."""
+
+    xy: np.ndarray
+    length: np.ndarray
+    width: np.ndarray
+    future: np.ndarray
+    times: np.ndarray
+
+
+def oracle_obstacles(obs: dict[str, np.ndarray], info) -> Obstacles:
+    """Ground truth from ``obs["objects"]`` (the env made with ``oracle_objects=True``), predicted at constant velocity."""
+    rows = obs["objects"]
+    rows = rows[rows[:, 0] > 0.5]
+    xy, v = rows[:, 2:4].astype(np.float64), rows[:, 7:9].astype(np.float64)
+    future = xy[:, None, :] + v[:, None, :] * _FUTURE_T[None, :, None]
+    return Obstacles(xy, rows[:, 5].astype(np.float64), rows[:, 6].astype(np.float64), future, _FUTURE_T)
+
+
+def _path_coords(path: np.ndarray, s_path: np.ndarray, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(arc length along ``path``, distance from it) of points (..., 2), both (...,)."""
+    d = np.linalg.norm(pts[..., None, :] - path, axis=-1)
+    k = np.argmin(d, axis=-1)
+    return s_path[k], np.take_along_axis(d, k[..., None], axis=-1)[..., 0]
+
+
+class RulePlanner:
+    """Pure pursuit plus IDM on the obstacles ``perceive(obs, info)`` returns (default: the oracle's)."""
+
+    def __init__(self, perceive: Callable[..., Obstacles] = oracle_obstacles, name: str = "planner") -> None:
+        self.perceive = perceive
+        self.name = name
+
+    def reset(self, mission: Mission) -> None:
+        self.mission = mission
+
+    def act(self, obs, info) -> np.ndarray:
+        m, e = self.mission, info["ego"]
+        wheelbase = m.limits.wheelbase_frac * m.ego_length
+        steer = pure_pursuit(m.route, e.x, e.y, e.yaw, e.speed, e.progress_m, wheelbase)
+        gap, lead_speed = self._blocker(self.perceive(obs, info), info)
+        accel = self._idm(e.speed, m.speed_limit, gap, lead_speed)
+        return np.array([np.clip(accel, *m.limits.accel_mps2), steer], np.float32)
+
+    def _blocker(self, obstacles: Obstacles, info) -> tuple[float, float]:
+        """(gap m, speed m/s along the route) of the nearest blocker ahead; (inf, 0) if none."""
+        m, e = self.mission, info["ego"]
+        s_path = np.arange(0.0, _AHEAD_M, 1.0)
+        world = np.array([m.route.point_at(e.progress_m + s) for s in s_path])
+        c, s = math.cos(e.yaw), math.sin(e.yaw)
+        path = (world - [e.x, e.y]) @ np.array([[c, -s], [s, c]])  # world -> ego frame
+        best_gap, best_speed = math.inf, 0.0
+        half_ego = 0.5 * m.ego_length
+        if len(obstacles.xy):
+            reach = 0.5 * (m.ego_width + obstacles.width) + _MARGIN_M
+            s_now, d_now = _path_coords(path, s_path, obstacles.xy)
+            s_fut, d_fut = _path_coords(path, s_path, obstacles.future)
+            ahead = obstacles.xy[:, 0] > -half_ego
+            gaps = s_now - 0.5 * obstacles.length - half_ego
+            inside_now = ahead & (d_now < reach) & (s_now > 0.0)
+            for i in np.flatnonzero(inside_now):
+                speed = (s_fut[i, 0] - s_now[i]) / obstacles.times[0] if d_fut[i, 0] < reach[i] else 0.0
+                if gaps[i] < best_gap:
+                    best_gap, best_speed = float(gaps[i]), max(float(speed), 0.0)
+            # predicted to enter the corridor where the ego will be about then
+            arrive = s_fut / max(e.speed, 1.0)
+            conflict = (d_fut < reach[:, None]) & (s_fut > 0.0) & (np.abs(arrive - obstacles.times) < 2.0)
+            conflict &= ~inside_now[:, None]
+            for i, j in zip(*np.nonzero(conflict), strict=True):
+                g = float(s_fut[i, j] - 0.5 * obstacles.length[i] - half_ego)
+                if g < best_gap:
+                    best_gap, best_speed = g, 0.0
+        signal = info.get("next_signal")
+        if signal is not None:
+            distance, state = signal
+            if state in "rRyYu" and distance > e.speed**2 / (2 * _STOP_DECEL) and distance < best_gap:
+                best_gap, best_speed = float(distance) - 1.0, 0.0
+        return best_gap, best_speed
+
+    @staticmethod
+    def _idm(v: float, v0: float, gap: float, lead: float) -> float:
+        free = 1.0 - (v / max(v0, 0.1)) ** 4
+        if not math.isfinite(gap):
+            return _IDM_A * free
+        desired = _IDM_S0 + v * _IDM_T + v * (v - lead) / (2.0 * math.sqrt(_IDM_A * _IDM_B))
+        return _IDM_A * (free - (max(desired, 0.0) / max(gap, 0.1)) ** 2)

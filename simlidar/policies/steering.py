@@ -1,0 +1,23 @@
+"""Pure pursuit: the steering angle that takes the ego's rear axle through a point on its route."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..envs.route import RoutePath
+
+__all__ = ["pure_pursuit"]
+
+
+def pure_pursuit(route: RoutePath, x: float, y: float, yaw: float, speed: float, progress: float, wheelbase: float) -> float:
+    """Front-wheel angle (rad) towards the route point ``4 + 0.8 · speed`` m (clamped to 6..20) ahead
+    of ``progress``, for an ego whose box centre is at (x, y) heading ``yaw``."""
+    lookahead = float(np.clip(4.0 + 0.8 * speed, 6.0, 20.0))
+    rear = np.array([x - 0.5 * wheelbase * math.cos(yaw), y - 0.5 * wheelbase * math.sin(yaw)])
+    target = route.point_at(progress + lookahead)
+    d = target - rear
+    alpha = math.atan2(d[1], d[0]) - yaw
+    dist = max(float(np.hypot(*d)), 1e-3)
+    return math.atan2(2.0 * wheelbase * math.sin(alpha), dist)
