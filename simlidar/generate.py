@@ -188,7 +188,7 @@ class _SequenceRun:
     """One sequence: its SUMO run, world, LiDAR and assets, frame by frame."""
 
     def __init__(self, out: Path, plan: GenerationPlan, index: int, threads: int, cache_dir: Path | None):
-        from .assets import AssetLibrary
+        from .actor_meshes import ActorMeshes
         from .labels import StateWindow, TrackRegistry
         from .lidar import SpinningLidar
         from .traffic import SumoInputs, build_inputs
@@ -213,35 +213,9 @@ class _SequenceRun:
                 for key, value in sorted(layers.to_arrays().items()):
                     npz.add(key, value)
         self.lidar = SpinningLidar(self.spec, world.mesh, threads=threads)
-        self.library = AssetLibrary()
-        self.engine_asset: dict[int, int] = {}  # id(Asset) -> index among the LiDAR's assets
-        self.vtypes = {v.name: v for v in self.scenario.vtypes}
-        self.travelled: dict[str, float] = {}  # SUMO id -> metres, for walking and pedalling poses
+        self.actors_of = ActorMeshes(self.lidar, self.scenario.vtypes, salt=self.scenario.name)
         self.window = StateWindow(TrackRegistry())
         self.per_state: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
-
-    def actors_of(self, state) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Each actor's LiDAR asset index (N,), label box size (N, 3) and pose actor -> world (N, 4, 4)."""
-        from .assets import kind_for_vtype, phase_for_distance
-        from .geometry import pose_from_xyz_yaw
-
-        index = np.empty(len(state), np.int64)
-        sizes = np.empty((len(state), 3))
-        speeds = np.linalg.norm(state.velocity, axis=1)
-        rows = zip(state.ids.tolist(), state.vtype.tolist(), state.vclass.tolist(), strict=True)
-        for i, (actor, vtype_name, vclass) in enumerate(rows):
-            vtype = self.vtypes.get(vtype_name)
-            kind = kind_for_vtype(vclass, vtype.gui_shape if vtype else None)
-            size = tuple(float(v) for v in state.size[i])
-            distance = self.travelled[actor] = self.travelled.get(actor, 0.0) + speeds[i] * FRAME_PERIOD
-            phase = phase_for_distance(kind, distance, size, bool(speeds[i] > 0.1))
-            asset = self.library.for_actor(actor, kind, *size, phase=phase, salt=self.scenario.name)
-            if id(asset) not in self.engine_asset:
-                self.engine_asset[id(asset)] = self.lidar.add_asset(asset.mesh)
-            index[i] = self.engine_asset[id(asset)]
-            sizes[i] = asset.size
-        poses = pose_from_xyz_yaw(state.center[:, 0], state.center[:, 1], state.center[:, 2], state.yaw)
-        return index, sizes, poses
 
     def frame(self, step: int, k: int) -> dict[str, np.ndarray]:
         """The arrays of frame ``k`` (SUMO step ``step``); the ego must be on the road then."""
