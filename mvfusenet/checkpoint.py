@@ -18,6 +18,7 @@ __all__ = [
     "FORMAT_VERSION",
     "Checkpoint",
     "CheckpointError",
+    "resolve_checkpoint",
     "WarmStart",
     "load_checkpoint",
     "model_from",
@@ -122,3 +123,17 @@ def warm_start(model: MVFuseNet, source: dict[str, torch.Tensor]) -> WarmStart:
         missing=tuple(sorted(set(own) - set(take))),
         unused=tuple(sorted(set(source) - set(take))),
     )
+
+
+def resolve_checkpoint(path: str | Path) -> Path:
+    """A checkpoint file, or a run directory's best.pt."""
+    p = Path(path)
+    if p.is_dir():
+        best = p / "best.pt"
+        if not best.is_file():
+            last = " (it has last.pt: pass RUN/last.pt to use the latest weights)" if (p / "last.pt").is_file() else ""
+            raise ValueError(f"--checkpoint {p}: a directory without best.pt{last}")
+        return best
+    if not p.is_file():
+        raise ValueError(f"--checkpoint {p}: no such file or run directory")
+    return p

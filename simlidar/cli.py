@@ -262,6 +262,10 @@ def _parser() -> argparse.ArgumentParser:
     info = sub.add_parser("info", help="frames, classes, actor counts, points per sweep, size on disk")
     info.add_argument("dir", help="dataset directory")
     info.set_defaults(run=_cmd_info)
+
+    from .closedloop.commands import add_commands
+
+    add_commands(sub)
     return parser
 
 

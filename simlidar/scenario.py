@@ -25,6 +25,7 @@ from typing import Any
 from . import scenario_format
 from .scenario_format import (
     DEFAULT_SCENARIO,
+    SUITE_PREFIX,
     FINE_TYPES,
     FRAME_PERIOD,
     FUTURE_HORIZON,
@@ -56,10 +57,12 @@ from .scenario_format import (
     read,
     scenario_path,
     shipped_scenarios,
+    suite_scenarios,
 )
 
 __all__ = [
     "DEFAULT_SCENARIO",
+    "SUITE_PREFIX",
     "FINE_TYPES",
     "FRAME_PERIOD",
     "FUTURE_HORIZON",
@@ -92,6 +95,7 @@ __all__ = [
     "read",
     "scenario_path",
     "shipped_scenarios",
+    "suite_scenarios",
 ]
 
 

@@ -42,6 +42,7 @@ from .closedloop.events import (
 
 __all__ = [
     "DEFAULT_SCENARIO",
+    "SUITE_PREFIX",
     "FINE_TYPES",
     "FRAME_PERIOD",
     "FUTURE_HORIZON",
@@ -72,6 +73,7 @@ __all__ = [
     "read",
     "scenario_path",
     "shipped_scenarios",
+    "suite_scenarios",
 ]
 
 # Sweeps (and therefore traffic states) come every 0.1 s: the 10 Hz of the paper's LiDARs.
@@ -339,16 +341,25 @@ class Scenario:
 # Finding scenarios and sensors
 
 
+SUITE_PREFIX = "suite/"
+
+
 def shipped_scenarios() -> list[str]:
     """Names of the scenarios shipped with simlidar (``load(name)`` reads one)."""
     return sorted(p.stem for p in _SCENARIO_DIR.glob("*.toml"))
+
+
+def suite_scenarios() -> list[str]:
+    """Names of the closed-loop suite's scenarios (``scenarios/suite/*.toml``): ``suite/<name>``."""
+    return sorted(SUITE_PREFIX + p.stem for p in (_SCENARIO_DIR / "suite").glob("*.toml"))
 
 
 def scenario_path(name: str) -> Path:
     """The file of a shipped scenario."""
     path = _SCENARIO_DIR / f"{name}.toml"
     if not path.is_file():
-        raise ScenarioError(f"unknown scenario '{name}' (shipped: {', '.join(shipped_scenarios()) or 'none found'})")
+        known = ", ".join(shipped_scenarios() + suite_scenarios()) or "none found"
+        raise ScenarioError(f"unknown scenario '{name}' (shipped: {known})")
     return path
 
 
@@ -372,7 +383,8 @@ def read(path_or_name: str | Path | None = None, *, known_sensors: SensorCheck |
         path = scenario_path(DEFAULT_SCENARIO)
     else:
         text = str(path_or_name)
-        looks_like_path = isinstance(path_or_name, Path) or text.endswith(".toml") or "/" in text
+        named = text.startswith(SUITE_PREFIX) and not text.endswith(".toml")
+        looks_like_path = isinstance(path_or_name, Path) or text.endswith(".toml") or ("/" in text and not named)
         path = Path(text) if looks_like_path else scenario_path(text)
     if not path.is_file():
         raise ScenarioError(f"scenario file not found: {path}")

@@ -1,7 +1,7 @@
 """Data pipeline: the frame contract, samples and batches, inputs and targets, augmentation."""
 
 from .augment import augment_frames, random_transform
-from .build import build_sample, check_elevation, make_targets, rv_inputs
+from .build import build_sample, check_elevation, make_targets, map_raster, rv_inputs, window_inputs
 from .contract import FrameArrays, FrameLike, MapLike, SensorLike, SweepArrays, SweepLike
 from .sample import ActorQueries, Batch, ModelInputs, ObjectTargets, Sample, SampleMeta, Targets, collate
 from .synthetic import synthetic_inputs, synthetic_queries, synthetic_targets, uniform_elevation
@@ -27,10 +27,12 @@ __all__ = [
     "check_elevation",
     "collate",
     "make_targets",
+    "map_raster",
     "random_transform",
     "rv_inputs",
     "synthetic_inputs",
     "synthetic_queries",
     "synthetic_targets",
     "uniform_elevation",
+    "window_inputs",
 ]

@@ -34,7 +34,7 @@ from ..grids import bev_cell_centres, bev_cells
 from ..projection import points_to_rv
 from .augment import augment_frames
 from .contract import FrameLike
-from .sample import ObjectTargets, Sample, SampleMeta
+from .sample import ModelInputs, ObjectTargets, Sample, SampleMeta
 
 __all__ = ["build_sample", "check_elevation", "gaussian_radius", "make_targets", "rv_inputs"]
 
@@ -194,6 +194,34 @@ def make_targets(frame: FrameLike, config: MVFuseNetConfig) -> tuple[torch.Tenso
     return torch.from_numpy(heatmap), objects, gt
 
 
+def map_raster(ref: FrameLike, config: MVFuseNetConfig) -> np.ndarray:
+    """The reference frame's map on the BEV input grid, (C_map, n_in, n_in) float32."""
+    n_in = config.bev.n_in
+    raster = np.asarray(ref.map.rasterize(ref.ego_pose, config.bev.roi_m, config.bev.in_cell_m), dtype=np.float32)
+    if raster.shape != (config.map_channels, n_in, n_in):
+        raise ValueError(
+            f"map raster has shape {raster.shape}, expected ({config.map_channels}, {n_in}, {n_in}) "
+            f"(config.map_channels, BEV input grid); map layers: {tuple(ref.map.layers)}"
+        )
+    if not np.all(np.isfinite(raster)):
+        raise ValueError("map raster holds NaN or inf")
+    return raster
+
+
+def window_inputs(frames: Sequence[FrameLike], elevation, config: MVFuseNetConfig) -> ModelInputs:
+    """The model's inputs (a batch of one) from ``config.num_sweeps`` frames, oldest first, for inference:
+    only their sweeps, poses, timestamps and map are read (no labels)."""
+    frames = list(frames)
+    if len(frames) != config.num_sweeps:
+        raise ValueError(f"a window needs {config.num_sweeps} frames, got {len(frames)}")
+    times = np.array([f.timestamp for f in frames], dtype=np.float64)
+    if not np.all(np.isfinite(times)) or np.any(np.diff(times) <= 0):
+        raise ValueError(f"frame timestamps must be finite and strictly increasing, got {times.tolist()}")
+    features, valid, to_ref = rv_inputs(frames, check_elevation(elevation, config.rv.height), config.rv.width)
+    raster = torch.from_numpy(map_raster(frames[-1], config))
+    return ModelInputs(features[None], valid[None], to_ref[None], raster[None])
+
+
 def build_sample(
     frames: Sequence[FrameLike],
     elevation,
@@ -217,15 +245,7 @@ def build_sample(
         frames = augment_frames(frames, a)
     features, valid, to_ref = rv_inputs(frames, e, config.rv.width)
     ref = frames[-1]
-    n_in = config.bev.n_in
-    raster = np.asarray(ref.map.rasterize(ref.ego_pose, config.bev.roi_m, config.bev.in_cell_m), dtype=np.float32)
-    if raster.shape != (config.map_channels, n_in, n_in):
-        raise ValueError(
-            f"map raster has shape {raster.shape}, expected ({config.map_channels}, {n_in}, {n_in}) "
-            f"(config.map_channels, BEV input grid); map layers: {tuple(ref.map.layers)}"
-        )
-    if not np.all(np.isfinite(raster)):
-        raise ValueError("map raster holds NaN or inf")
+    raster = map_raster(ref, config)
     heatmap, objects, gt = make_targets(ref, config)
     meta = SampleMeta(
         timestamp=float(ref.timestamp),

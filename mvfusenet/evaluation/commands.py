@@ -36,26 +36,12 @@ def _write_json(path: Path, payload: dict) -> None:
         f.write((json.dumps(payload, indent=2) + "\n").encode())
 
 
-def resolve_checkpoint(path: str) -> Path:
-    """A checkpoint file, or a run directory's best.pt."""
-    p = Path(path)
-    if p.is_dir():
-        best = p / "best.pt"
-        if not best.is_file():
-            last = " (it has last.pt: pass RUN/last.pt to use the latest weights)" if (p / "last.pt").is_file() else ""
-            raise ValueError(f"--checkpoint {p}: a directory without best.pt{last}")
-        return best
-    if not p.is_file():
-        raise ValueError(f"--checkpoint {p}: no such file or run directory")
-    return p
-
-
 def _eval(args: argparse.Namespace) -> int:
     import torch
 
     import simlidar.dataset
 
-    from ..checkpoint import load_checkpoint, model_from
+    from ..checkpoint import load_checkpoint, model_from, resolve_checkpoint
     from ..data import WindowDataset
     from ..metrics import evaluate
     from .predictions import write_predictions

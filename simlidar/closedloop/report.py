@@ -24,7 +24,7 @@ import numpy as np
 from ..io import atomic_write
 from .runner import EpisodeResult
 
-__all__ = ["scenario_summary", "write_report"]
+__all__ = ["compare_markdown", "scenario_summary", "write_report"]
 
 _SMALLER_IS_WORSE = {"min_ttc_s"}
 
@@ -104,3 +104,20 @@ def write_report(out: str | Path, policy: str, results: dict[str, list[EpisodeRe
     with atomic_write(out / "report.md") as f:
         f.write(_markdown(policy, summaries, failures).encode())
     return report
+
+
+def compare_markdown(reports: list[dict]) -> str:
+    """Several policies' reports side by side: per scenario, each policy's passes and safety figures."""
+    names = [r["policy"] for r in reports]
+    lines = [f"# Closed-loop comparison: {' vs '.join(f'`{n}`' for n in names)}", ""]
+    head = "| scenario | " + " | ".join(f"{n}: passed | {n}: collisions | {n}: min TTC (s)" for n in names) + " |"
+    lines += [head, "|---|" + "---|---|---|" * len(names)]
+    by_policy = [{s["scenario"]: s for s in r["scenarios"]} for r in reports]
+    for scenario in by_policy[0]:
+        cells = []
+        for p in by_policy:
+            s = p[scenario]
+            cells += [f"{s['passed']} / {s['episodes']}", _fmt(s["collision_rate"]), _fmt(s["min_ttc_s"])]
+        lines.append(f"| {scenario} | " + " | ".join(cells) + " |")
+    lines += ["", "Each policy's own report: " + ", ".join(f"[{n}]({n}/report.md)" for n in names) + "."]
+    return "\n".join(lines) + "\n"

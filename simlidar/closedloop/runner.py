@@ -46,7 +46,8 @@ def mission_of(env) -> Any:
     sc: Scenario = drive.scenario
     ego = sc.vtype(sc.ego.vtype)
     limit = sc.network.speed if isinstance(sc.network, GeneratedNetwork) else _DEFAULT_SPEED_LIMIT
-    return Mission(drive.world.route, ego.length, ego.width, drive.limits, min(limit, drive.limits.max_speed_mps))
+    speed = min(limit, drive.limits.max_speed_mps)
+    return Mission(drive.world.route, ego.length, ego.width, drive.limits, speed, drive.world.map, drive.sensor)
 
 
 def run_episode(env, policy, seed: int, keep_frames: bool = True) -> EpisodeResult:

@@ -32,6 +32,7 @@ _MAX_ACCEL = 30.0  # m/s²
 _MAX_PROGRESS = 1e5  # m
 _OBJECT_COLUMNS = ("valid", "class", "x", "y", "yaw", "length", "width", "vx", "vy")
 _MAX_SIZE = 30.0  # m
+_WHEEL_INSET_M = 0.15  # tyre centre inside the body's side
 _MAX_INSTANCE = 2**24  # float32 holds every integer up to this exactly
 # A pose's rotation entries lie in [-1, 1], its translation within SUMO's coordinate range, the last row is fixed.
 _POSE_BOUND = np.array([[1, 1, 1, 1e7], [1, 1, 1, 1e7], [1, 1, 1, 1e7], [0, 0, 0, 1]], np.float64)
@@ -99,7 +100,7 @@ class DriveEnv(gym.Env):
     acceleration, a_lat = v · yaw rate.
 
     **Termination.** ``terminated`` when the ego box overlaps an actor's box (``info["collision"]``),
-    when a footprint corner mounts a kerb or leaves the road for a sidewalk, verge or building plot
+    when a wheel (axles ``wheelbase`` apart, tyres just inside the body) mounts a kerb or leaves the road for a sidewalk, verge or building plot
     (``info["off_road"]``: the static world's kerbs and buildings lie only there), when SUMO removes
     the ego, or when the route's end is within 5 m (``info["goal"]``). ``truncated`` at the scenario's
     ``duration`` (or ``time_limit_s``).
@@ -219,8 +220,7 @@ class DriveEnv(gym.Env):
             libsumo.vehicle.setSpeedMode(self.world.ego_id, 0)  # SUMO no longer brakes or yields for it
             libsumo.vehicle.setLaneChangeMode(self.world.ego_id, 0)
         self._readout = EgoReadout(self._ego.x, self._ego.y, ego.yaw, speed, 0.0, 0.0, 0.0, 0.0)
-        lengths = {v.name: v.length for v in self.scenario.vtypes}
-        self._events = EventPlayer(self.scenario.events, self.world.route, lengths)
+        self._events = EventPlayer(self.scenario.events, self.world.route, self.scenario.vtypes)
         self._snap = snap
         return self._observation(snap), self._info(snap, collision=False, off_road=False, goal=False)
 
@@ -233,8 +233,9 @@ class DriveEnv(gym.Env):
         else:
             self._meta(action)
         r = self._readout
-        self._events.step(self._snap.state.time - self._t0 + FRAME_PERIOD, r.progress_m, r.speed)
-        snap = self.world.advance(before)
+        t_next = self._snap.state.time - self._t0 + FRAME_PERIOD
+        self._events.step(t_next, r.progress_m, r.speed)
+        snap = self.world.advance(before, merge=lambda s: self._events.merge(s, t_next))
         state = snap.state
         if state.ego is None:  # SUMO took the ego off the network (route end, teleport)
             self._snap = snap
@@ -324,10 +325,12 @@ class DriveEnv(gym.Env):
         return bool(bev_boxes_overlap(self._ego_box(state.ego)[None], boxes).any())
 
     def _off_road(self, ego) -> bool:
+        """A wheel (not the body, which overhangs a kerb harmlessly) is off the carriageway."""
         c, s = math.cos(ego.yaw), math.sin(ego.yaw)
-        hl, hw = ego.size[0] / 2.0, ego.size[1] / 2.0
-        corners = ego.center[:2] + np.array([[hl, hw], [hl, -hw], [-hl, -hw], [-hl, hw]]) @ np.array([[c, s], [-s, c]])
-        bits = self.world.map.area_bits(corners)
+        ax = 0.5 * self.limits.wheelbase_frac * ego.size[0]
+        track = max(ego.size[1] / 2.0 - _WHEEL_INSET_M, 0.0)
+        wheels = np.array([[ax, track], [ax, -track], [-ax, -track], [-ax, track]])
+        bits = self.world.map.area_bits(ego.center[:2] + wheels @ np.array([[c, s], [-s, c]]))
         return bool(np.any((bits & (AreaBit.DRIVABLE | AreaBit.CROSSING)) == 0))
 
     # -- observation ---------------------------------------------------------------------------

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import gymnasium as gym
 
-from ..scenario import DEFAULT_SCENARIO, shipped_scenarios
+from ..scenario import DEFAULT_SCENARIO, SUITE_PREFIX, shipped_scenarios, suite_scenarios
 
 __all__ = ["env_id", "env_ids", "make_vector_env", "register_all"]
 
@@ -14,14 +14,19 @@ _ENTRY = "simlidar.envs.drive:DriveEnv"
 
 def env_id(scenario: str, action: str = "continuous") -> str:
     """The id of a shipped scenario's env: ``urban-grid`` -> ``simlidar/UrbanDrive-v0`` (the default's
-    historical name), others CamelCase; ``action="meta"`` adds ``Meta``."""
-    name = "UrbanDrive" if scenario == DEFAULT_SCENARIO else "".join(p.capitalize() for p in scenario.split("-"))
+    name in the issue that asked for it), others CamelCase (``suite/cut-in`` -> ``simlidar/SuiteCutIn-v0``);
+    ``action="meta"`` adds ``Meta``."""
+    if scenario == DEFAULT_SCENARIO:
+        name = "UrbanDrive"
+    else:
+        stem = scenario.removeprefix(SUITE_PREFIX)
+        name = ("Suite" if scenario.startswith(SUITE_PREFIX) else "") + "".join(p.capitalize() for p in stem.split("-"))
     return f"{NAMESPACE}/{name}{'Meta' if action == 'meta' else ''}-v0"
 
 
 def env_ids() -> dict[str, str]:
     """Every registered id -> its scenario name."""
-    return {env_id(s, a): s for s in shipped_scenarios() for a in ("continuous", "meta")}
+    return {env_id(s, a): s for s in shipped_scenarios() + suite_scenarios() for a in ("continuous", "meta")}
 
 
 def register_all() -> None:

@@ -1,7 +1,7 @@
 """One scenario's world, run closed loop: built once, its SUMO traffic restarted every episode.
 
-The road network, static world (Embree BVH), map layers, LiDAR and actor meshes are made when the
-world is created and reused by every episode; an episode only writes fresh SUMO inputs for its
+The road network, static world mesh and map layers are made once per process and scenario network;
+the LiDAR (its Embree BVH) and actor meshes when the world is created, reused by every episode; an episode only writes fresh SUMO inputs for its
 seed (a fraction of a second) and runs them. Episodes keep the scenario's network (its own seed
 generates it) and vary everything else with the episode seed: traffic, the ego's random route,
 world furniture placement stays, sensor effects.
@@ -14,8 +14,11 @@ subprocesses (:func:`simlidar.envs.make_vector_env`).
 
 from __future__ import annotations
 
+import atexit
+import functools
 import shutil
 import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -27,10 +30,13 @@ from ..generate import scenario_spec
 from ..geometry import interpolate
 from ..labels import TrackRegistry
 from ..lidar import ActorPoses, SpinningLidar
+from ..mesh import LabelledMesh
 from ..scenario import FRAME_PERIOD, NetworkFile, Scenario
+from ..scenario_format import Network
 from ..sensor import Effects
 from ..sweep import Sweep
 from ..traffic import SumoInputs, TrafficSim, TrafficState, build_inputs
+from ..traffic.netgen import generate_network
 from ..world import MapLayers, load_map_layers, load_static_world
 from .route import RoutePath
 
@@ -53,6 +59,26 @@ class Snapshot:
     sweep: Sweep | None
 
 
+_PARTS_DIR: Path | None = None  # networks of the cached static parts, removed when the process exits
+
+
+@functools.lru_cache(maxsize=8)
+def _static_parts(network: Network, seed: int, cache_dir: str | Path | None) -> tuple[Path, LabelledMesh, MapLayers]:
+    """(network file, static world mesh, map layers) of a scenario's network, made once per process:
+    every env of the same scenario (its continuous and meta-action ids, a test's many envs) shares them."""
+    global _PARTS_DIR
+    if isinstance(network, NetworkFile):
+        path = network.path
+    else:
+        if _PARTS_DIR is None:
+            _PARTS_DIR = Path(tempfile.mkdtemp(prefix="simlidar-env-networks-"))
+            atexit.register(shutil.rmtree, _PARTS_DIR, ignore_errors=True)
+        path = _PARTS_DIR / f"network-{len(list(_PARTS_DIR.iterdir()))}.net.xml"
+        generate_network(network, seed, path)
+    world = load_static_world(path, seed=seed, cache_dir=cache_dir)
+    return path, world.mesh, load_map_layers(path, cache_dir=cache_dir)
+
+
 class ClosedLoopWorld:
     """Network, static world, map and LiDAR of ``scenario``; :meth:`begin` starts an episode."""
 
@@ -63,12 +89,9 @@ class ClosedLoopWorld:
         self.ideal = ideal
         self._tmp = Path(tempfile.mkdtemp(prefix="simlidar-env-"))
         try:
-            base = build_inputs(scenario, self._tmp / "base")
-            self.network = base.network
+            self.network, mesh, self.map = _static_parts(scenario.network, scenario.seed, cache_dir)
             self.spec = scenario_spec(scenario)
-            world = load_static_world(self.network, seed=scenario.seed, cache_dir=cache_dir)
-            self.map: MapLayers = load_map_layers(self.network, cache_dir=cache_dir)
-            self.lidar = SpinningLidar(self.spec, world.mesh, threads=threads)
+            self.lidar = SpinningLidar(self.spec, mesh, threads=threads)
         except BaseException:
             shutil.rmtree(self._tmp, ignore_errors=True)
             raise
@@ -95,7 +118,10 @@ class ClosedLoopWorld:
             other.preempted = True
         self._episode += 1
         directory = self._tmp / f"episode-{self._episode}"
-        episode = replace(self.scenario.with_seed(seed), network=NetworkFile(self.network))
+        # SUMO's own collision handling would take the parties out of the simulation: here the env
+        # detects collisions itself (boxes), and SUMO only warns
+        sumo = replace(self.scenario.sumo, collision_action="warn")
+        episode = replace(self.scenario.with_seed(seed), network=NetworkFile(self.network), sumo=sumo)
         self.inputs = build_inputs(episode, directory)
         self.sim = TrafficSim(self.inputs)
         _running, self.preempted = self, False
@@ -115,8 +141,14 @@ class ClosedLoopWorld:
         self.route = self._route_path(self.inputs.ego_route, state)
         return self._snapshot(state, None, scan=True)
 
-    def advance(self, ego_pose_before: np.ndarray | None, scan: bool = True) -> Snapshot:
-        """SUMO's next 0.1 s (the caller has moved the ego), with the sweep over it."""
+    def advance(
+        self,
+        ego_pose_before: np.ndarray | None,
+        scan: bool = True,
+        merge: Callable[[TrafficState], TrafficState] | None = None,
+    ) -> Snapshot:
+        """SUMO's next 0.1 s (the caller has moved the ego), with the sweep over it. ``merge`` adds
+        actors SUMO does not drive (scripted ones) to the state before it is scanned."""
         if self.sim is None:
             if self.preempted:
                 raise RuntimeError(
@@ -125,7 +157,8 @@ class ClosedLoopWorld:
                 )
             raise RuntimeError("no episode running: call begin() first")
         self._step += 1
-        return self._snapshot(self.sim.step(), ego_pose_before, scan)
+        state = self.sim.step()
+        return self._snapshot(merge(state) if merge is not None else state, ego_pose_before, scan)
 
     def end(self) -> None:
         """Stop the running episode, if any (SUMO closed, its inputs deleted)."""
@@ -180,14 +213,32 @@ class ClosedLoopWorld:
         )
 
     def _route_path(self, edges: tuple[str, ...], state: TrafficState) -> RoutePath:
-        """The ego route's centre line: per edge the lane the ego may use (the first that allows its vClass)."""
+        """The ego route's centre line: on each edge a lane the ego may use, joined through the junctions
+        by SUMO's internal lanes (so the line turns where the lanes do, not across the corner)."""
         vclass = state.ego.vclass
-        points = []
-        for edge in edges:
+
+        def usable(edge: str) -> list[str]:
             lanes = [f"{edge}_{i}" for i in range(libsumo.edge.getLaneNumber(edge))]
-            usable = [lane for lane in lanes if not libsumo.lane.getAllowed(lane) or vclass in libsumo.lane.getAllowed(lane)]
-            shape = np.asarray(libsumo.lane.getShape((usable or lanes)[0]), dtype=np.float64)[:, :2]
-            points.extend(shape)
+            ok = [lane for lane in lanes if not libsumo.lane.getAllowed(lane) or vclass in libsumo.lane.getAllowed(lane)]
+            return ok or lanes
+
+        lane = usable(edges[0])[0]
+        points = list(np.asarray(libsumo.lane.getShape(lane))[:, :2])
+        for nxt in edges[1:]:
+            # the link from this edge's usable lanes into the next edge, with the internal lanes it crosses
+            link = None
+            for candidate in [lane, *usable(lane.rsplit("_", 1)[0])]:
+                found = [k for k in libsumo.lane.getLinks(candidate) if k[0].rsplit("_", 1)[0] == nxt]
+                if found:
+                    link = found[0]
+                    break
+            internal = link[4] if link is not None else ""
+            while internal and internal.startswith(":"):
+                points.extend(np.asarray(libsumo.lane.getShape(internal))[:, :2])
+                follow = libsumo.lane.getLinks(internal)
+                internal = follow[0][0] if follow and follow[0][0].startswith(":") else ""
+            lane = link[0] if link is not None else usable(nxt)[0]
+            points.extend(np.asarray(libsumo.lane.getShape(lane))[:, :2])
         path = RoutePath.from_points(np.asarray(points))
         # start the route at the ego: drop what lies behind its position on the first edge
         s0, _ = path.project(state.ego.center[:2], 0.0, behind=0.0, ahead=path.length)

@@ -9,6 +9,8 @@ import numpy as np
 
 from ..envs.ego_control import BicycleLimits
 from ..envs.route import RoutePath
+from ..sensor import LidarSpec
+from ..world import MapLayers
 
 __all__ = ["Mission", "Policy"]
 
@@ -16,13 +18,16 @@ __all__ = ["Mission", "Policy"]
 @dataclass(frozen=True)
 class Mission:
     """What a policy knows before an episode: the route to follow (world frame), the ego's box
-    length and width (m), its physical limits, and the speed limit it should keep (m/s)."""
+    length and width (m), its physical limits, the speed limit it should keep (m/s), and what a
+    perception stack knows a priori: the HD map and its LiDAR's model."""
 
     route: RoutePath
     ego_length: float
     ego_width: float
     limits: BicycleLimits
     speed_limit: float
+    map: MapLayers | None = None
+    sensor: LidarSpec | None = None
 
 
 @runtime_checkable

@@ -28,7 +28,10 @@ _MARGIN_M = 0.7  # lateral clearance added to the corridor
 _FUTURE_T = np.arange(1, 7) * 0.5  # s: predictions at 0.5 .. 3 s
 # IDM (Treiber et al. 2000) with city parameters
 _IDM_A, _IDM_B, _IDM_S0, _IDM_T = 2.0, 3.0, 3.0, 1.4
-_STOP_DECEL = 5.0  # a signal closer than v²/(2·this) is passed rather than braked for
+_LAT_ACCEL = 1.5  # m/s² in bends
+_CURVE_DECEL = 2.0  # m/s² braking before a bend
+_STOP_DECEL = 5.0
+_JERK = 12.0  # m/s³, the most the planner's command changes by  # a signal closer than v²/(2·this) is passed rather than braked for
 
 
 @dataclass(frozen=True)
@@ -59,6 +62,13 @@ def _path_coords(path: np.ndarray, s_path: np.ndarray, pts: np.ndarray) -> tuple
     return s_path[k], np.take_along_axis(d, k[..., None], axis=-1)[..., 0]
 
 
+def _heading_change(route, progress: float, s: np.ndarray, span: float = 5.0) -> np.ndarray:
+    """|heading change| (rad) of the route over ``span`` m from each of ``progress + s``."""
+    a = np.array([route.heading_at(progress + v) for v in s])
+    b = np.array([route.heading_at(progress + v + span) for v in s])
+    return np.abs((b - a + np.pi) % (2 * np.pi) - np.pi)
+
+
 class RulePlanner:
     """Pure pursuit plus IDM on the obstacles ``perceive(obs, info)`` returns (default: the oracle's)."""
 
@@ -68,14 +78,21 @@ class RulePlanner:
 
     def reset(self, mission: Mission) -> None:
         self.mission = mission
+        self._last_accel = 0.0
 
     def act(self, obs, info) -> np.ndarray:
         m, e = self.mission, info["ego"]
         wheelbase = m.limits.wheelbase_frac * m.ego_length
         steer = pure_pursuit(m.route, e.x, e.y, e.yaw, e.speed, e.progress_m, wheelbase)
         gap, lead_speed = self._blocker(self.perceive(obs, info), info)
-        accel = self._idm(e.speed, m.speed_limit, gap, lead_speed)
-        return np.array([np.clip(accel, *m.limits.accel_mps2), steer], np.float32)
+        accel = self._idm(e.speed, self._curve_speed(e.progress_m), gap, lead_speed)
+        if accel < 0.0 and e.speed < 2.0:  # ease off the brake as the car comes to rest: no stopping jerk
+            accel = max(accel, -e.speed)
+        accel = float(np.clip(accel, *m.limits.accel_mps2))
+        # comfort: the command changes by at most _JERK · dt per step (full braking within 0.7 s)
+        accel = float(np.clip(accel, self._last_accel - _JERK * 0.1, self._last_accel + _JERK * 0.1))
+        self._last_accel = accel
+        return np.array([accel, steer], np.float32)
 
     def _blocker(self, obstacles: Obstacles, info) -> tuple[float, float]:
         """(gap m, speed m/s along the route) of the nearest blocker ahead; (inf, 0) if none."""
@@ -111,6 +128,16 @@ class RulePlanner:
             if state in "rRyYu" and distance > e.speed**2 / (2 * _STOP_DECEL) and distance < best_gap:
                 best_gap, best_speed = float(distance) - 1.0, 0.0
         return best_gap, best_speed
+
+    def _curve_speed(self, progress: float) -> float:
+        """The speed to drive now so that every bend in the next 40 m is taken at ≤ 1.5 m/s² lateral
+        acceleration, braking at ≤ 2 m/s² towards it."""
+        m = self.mission
+        s = np.arange(0.0, 40.0, 2.0)
+        curvature = _heading_change(m.route, progress, s) / 5.0
+        v_curve = np.sqrt(_LAT_ACCEL / np.maximum(curvature, 1e-6))
+        reachable = np.sqrt(v_curve**2 + 2.0 * _CURVE_DECEL * s)
+        return float(min(m.speed_limit, reachable.min()))
 
     @staticmethod
     def _idm(v: float, v0: float, gap: float, lead: float) -> float:

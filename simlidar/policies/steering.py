@@ -12,9 +12,9 @@ __all__ = ["pure_pursuit"]
 
 
 def pure_pursuit(route: RoutePath, x: float, y: float, yaw: float, speed: float, progress: float, wheelbase: float) -> float:
-    """Front-wheel angle (rad) towards the route point ``4 + 0.8 · speed`` m (clamped to 6..20) ahead
+    """Front-wheel angle (rad) towards the route point ``3 + 0.5 · speed`` m (clamped to 4..15) ahead
     of ``progress``, for an ego whose box centre is at (x, y) heading ``yaw``."""
-    lookahead = float(np.clip(4.0 + 0.8 * speed, 6.0, 20.0))
+    lookahead = float(np.clip(3.0 + 0.5 * speed, 4.0, 15.0))
     rear = np.array([x - 0.5 * wheelbase * math.cos(yaw), y - 0.5 * wheelbase * math.sin(yaw)])
     target = route.point_at(progress + lookahead)
     d = target - rear

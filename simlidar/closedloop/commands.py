@@ -1,0 +1,87 @@
+"""``simlidar closed-loop`` and ``simlidar scenarios``."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+__all__ = ["add_commands"]
+
+_COMPARE = ("planner", "planner-model")
+
+
+def _scenario_names(args_scenarios: list[str]) -> list[str]:
+    from ..scenario import suite_scenarios
+
+    names: list[str] = []
+    for s in args_scenarios:
+        names.extend(suite_scenarios() if s == "suite" else [s])
+    return names
+
+
+def _cmd_closed_loop(args: argparse.Namespace) -> None:
+    from ..policies import make_policy
+    from ..scenario import load
+    from .report import write_report
+    from .runner import run_scenario
+
+    if args.episodes < 1:
+        raise ValueError(f"--episodes must be at least 1, got {args.episodes}")
+    names = _scenario_names(args.scenario)
+    scenarios = {name: load(name) for name in names}  # every file validated before anything runs
+    for name, sc in scenarios.items():
+        if not sc.criteria.names:
+            raise ValueError(f"scenario {name}: it sets no [criteria], so there is nothing to pass or fail")
+    if args.compare:
+        if args.checkpoint is None:
+            raise ValueError("--compare runs the planner on ground truth and on the model: it needs --checkpoint")
+        policies = [make_policy(_COMPARE[0]), make_policy(_COMPARE[1], args.checkpoint, args.device)]
+    else:
+        policies = [make_policy(args.policy, args.checkpoint, args.device)]
+    out = Path(args.out)
+    reports = []
+    for policy in policies:
+        results = {}
+        for name, sc in scenarios.items():
+            results[name] = run_scenario(sc, policy, args.episodes, args.seed)
+            for r in results[name]:
+                verdict = "pass" if r.passed else "FAIL " + ", ".join(k for k, v in r.verdicts.items() if not v.passed)
+                print(f"{policy.name:<14} {name:<28} seed {r.seed:<5} {r.end:<11} {verdict}", flush=True)
+        target = out / policy.name if args.compare else out
+        reports.append(write_report(target, policy.name, results))
+    if args.compare:
+        from ..io import atomic_write
+        from .report import compare_markdown
+
+        with atomic_write(out / "report.md") as f:
+            f.write(compare_markdown(reports).encode())
+    print(f"report: {out / 'report.md'}")
+
+
+def _cmd_scenarios(args: argparse.Namespace) -> None:
+    from ..envs.registry import env_id
+    from ..scenario import load, shipped_scenarios, suite_scenarios
+
+    print(f"{'scenario':<30}{'env id':<44}{'meta-action env id':<48}description")
+    for name in shipped_scenarios() + suite_scenarios():
+        sc = load(name)
+        print(f"{name:<30}{env_id(name):<44}{env_id(name, 'meta'):<48}{sc.description}")
+
+
+def add_commands(sub) -> None:
+    """Add ``closed-loop`` and ``scenarios`` to simlidar's subcommand parsers."""
+    from ..policies import policy_names
+
+    cl = sub.add_parser("closed-loop", help="run a policy through scenario tests; report.json, report.md, failure GIFs")
+    cl.add_argument("scenario", nargs="+", help="shipped scenario names, .toml files, or 'suite' for the whole suite")
+    cl.add_argument("--policy", default="planner", help=f"one of {', '.join(policy_names())} (default planner)")
+    cl.add_argument("--checkpoint", default=None, help="MVFuseNet checkpoint or run directory (for planner-model)")
+    cl.add_argument("--device", default="cpu", help="device of the model (default cpu)")
+    cl.add_argument("--episodes", type=int, default=1, help="episodes per scenario (default 1)")
+    cl.add_argument("--seed", type=int, default=0, help="seed of the first episode; the next ones count up (default 0)")
+    cl.add_argument("--out", required=True, help="report directory")
+    cl.add_argument("--compare", action="store_true", help="planner on ground truth and on the model, side by side")
+    cl.set_defaults(run=_cmd_closed_loop)
+
+    sc = sub.add_parser("scenarios", help="the shipped and suite scenarios with their Gymnasium env ids")
+    sc.set_defaults(run=_cmd_scenarios)
