@@ -18,11 +18,11 @@ __all__ = [
     "FORMAT_VERSION",
     "Checkpoint",
     "CheckpointError",
-    "resolve_checkpoint",
     "WarmStart",
     "load_checkpoint",
     "model_from",
     "model_from_checkpoint",
+    "resolve_checkpoint",
     "save_checkpoint",
     "warm_start",
 ]

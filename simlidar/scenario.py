@@ -25,10 +25,10 @@ from typing import Any
 from . import scenario_format
 from .scenario_format import (
     DEFAULT_SCENARIO,
-    SUITE_PREFIX,
     FINE_TYPES,
     FRAME_PERIOD,
     FUTURE_HORIZON,
+    SUITE_PREFIX,
     VEHICLE_TYPES,
     Criteria,
     CutIn,
@@ -62,10 +62,10 @@ from .scenario_format import (
 
 __all__ = [
     "DEFAULT_SCENARIO",
-    "SUITE_PREFIX",
     "FINE_TYPES",
     "FRAME_PERIOD",
     "FUTURE_HORIZON",
+    "SUITE_PREFIX",
     "VEHICLE_TYPES",
     "Criteria",
     "CutIn",

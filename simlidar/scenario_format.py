@@ -42,10 +42,10 @@ from .closedloop.events import (
 
 __all__ = [
     "DEFAULT_SCENARIO",
-    "SUITE_PREFIX",
     "FINE_TYPES",
     "FRAME_PERIOD",
     "FUTURE_HORIZON",
+    "SUITE_PREFIX",
     "Criteria",
     "CutIn",
     "Demand",

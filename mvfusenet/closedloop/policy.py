@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-import math
 from collections import deque
 from pathlib import Path
+from typing import ClassVar
 
 import numpy as np
 import torch
@@ -55,7 +55,7 @@ class ModelPlanner(RulePlanner):
     its speed. The env must give the points (``env_options``).
     """
 
-    env_options = {"points": True, "oracle_objects": True}
+    env_options: ClassVar[dict[str, bool]] = {"points": True, "oracle_objects": True}
 
     def __init__(self, checkpoint: str | Path, device: str = "cpu", min_score: float = SCORE_THRESHOLD) -> None:
         if checkpoint is None:
@@ -94,12 +94,12 @@ class ModelPlanner(RulePlanner):
         inputs = window_inputs(list(self.window), self.elevation, self.model.config).to(self.device)
         dets = detect(self.model, inputs)[0]
         ego = pose_from_xyz_yaw(e.x, e.y, 0.0, e.yaw)
-        return detections_to_obstacles(dets, invert(ego) @ obs["pose"], self.model.config.sweep_period_s, self.min_score)
+        return detections_to_obstacles(
+            dets, invert(ego) @ obs["pose"], self.model.config.sweep_period_s, self.min_score
+        )
 
     def act(self, obs, info) -> np.ndarray:
         action = super().act(obs, info)
         if len(self.window) < self.window.maxlen:
             action[0] = 0.0  # blind for the first 0.4 s: hold speed
         return action
-
-

@@ -62,10 +62,14 @@ def _fmt(x) -> str:
 
 def _markdown(policy: str, summaries: list[dict], failures: dict[str, list[str]]) -> str:
     lines = [f"# Closed-loop report: policy `{policy}`", ""]
-    lines += ["| scenario | passed | collision rate | min TTC (s) | mean progress (m) | max jerk (m/s³) |", "|---|---|---|---|---|---|"]
+    lines += [
+        "| scenario | passed | collision rate | min TTC (s) | mean progress (m) | max jerk (m/s³) |",
+        "|---|---|---|---|---|---|",
+    ]
     for s in summaries:
         lines.append(
-            f"| {s['scenario']} | {s['passed']} / {s['episodes']} | {_fmt(s['collision_rate'])} | {_fmt(s['min_ttc_s'])} "
+            f"| {s['scenario']} | {s['passed']} / {s['episodes']} | {_fmt(s['collision_rate'])} "
+            f"| {_fmt(s['min_ttc_s'])} "
             f"| {_fmt(s['mean_progress_m'])} | {_fmt(s['max_jerk'])} |"
         )
     for s in summaries:

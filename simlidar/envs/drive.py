@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, ClassVar, Literal
 
 import gymnasium as gym
 import libsumo
@@ -64,6 +64,9 @@ class EgoReadout:
     progress_m: float
 
 
+_LIMITS, _REWARD = BicycleLimits(), Reward()
+
+
 class DriveEnv(gym.Env):
     """Drive the ego through a scenario's SUMO traffic, seen by its spinning LiDAR.
 
@@ -94,13 +97,14 @@ class DriveEnv(gym.Env):
       valid, class (Semantic), x, y (m, ego frame), yaw (rad, ego frame), length, width (m), vx, vy
       (m/s, ego frame); unused rows zero.
 
-    **Reward** per step (weights :class:`Reward`): ``progress · Δs − dt · (jerk · |j| + lateral · |a_lat|)``,
+    **Reward** per step (weights :class:`Reward`): ``progress · Δs - dt · (jerk · |j| + lateral · |a_lat|)``,
     plus ``collision`` on a collision, ``off_road`` on leaving the road, ``goal`` at the route's end.
     Δs is the metres gained along the route's centre line, j the jerk of the longitudinal
     acceleration, a_lat = v · yaw rate.
 
     **Termination.** ``terminated`` when the ego box overlaps an actor's box (``info["collision"]``),
-    when a wheel (axles ``wheelbase`` apart, tyres just inside the body) mounts a kerb or leaves the road for a sidewalk, verge or building plot
+    when a wheel (axles ``wheelbase`` apart, tyres just inside the body) mounts a kerb or leaves the road
+    for a sidewalk, verge or building plot
     (``info["off_road"]``: the static world's kerbs and buildings lie only there), when SUMO removes
     the ego, or when the route's end is within 5 m (``info["goal"]``). ``truncated`` at the scenario's
     ``duration`` (or ``time_limit_s``).
@@ -120,7 +124,7 @@ class DriveEnv(gym.Env):
     :func:`simlidar.envs.make_vector_env` (subprocesses).
     """
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+    metadata: ClassVar[dict] = {"render_modes": ["rgb_array"], "render_fps": 10}
 
     def __init__(
         self,
@@ -134,8 +138,8 @@ class DriveEnv(gym.Env):
         map_size_m: float = 64.0,
         map_resolution_m: float = 0.5,
         time_limit_s: float | None = None,
-        limits: BicycleLimits = BicycleLimits(),
-        reward: Reward = Reward(),
+        limits: BicycleLimits = _LIMITS,
+        reward: Reward = _REWARD,
         render_mode: str | None = None,
         ideal: bool = False,
         threads: int = 1,
@@ -182,7 +186,9 @@ class DriveEnv(gym.Env):
         if oracle_objects:
             half = self.scenario.roi
             row_lo = np.array([0, 0, -half, -half, -np.pi, 0, 0, -_MAX_SPEED, -_MAX_SPEED], np.float32)
-            row_hi = np.array([1, max(Semantic), half, half, np.pi, _MAX_SIZE, _MAX_SIZE, _MAX_SPEED, _MAX_SPEED], np.float32)
+            row_hi = np.array(
+                [1, max(Semantic), half, half, np.pi, _MAX_SIZE, _MAX_SIZE, _MAX_SPEED, _MAX_SPEED], np.float32
+            )
             obs["objects"] = spaces.Box(
                 np.tile(row_lo, (max_objects, 1)), np.tile(row_hi, (max_objects, 1)), dtype=np.float32
             )
@@ -227,6 +233,7 @@ class DriveEnv(gym.Env):
     def step(self, action):
         if self._snap is None or self.world is None:
             raise RuntimeError("DriveEnv.step before reset (or after close)")
+        self.world.check_running()  # before any libsumo command: another env's SUMO must not be touched
         before = self._snap.state.ego.pose
         if self.action_kind == "continuous":
             self._drive(self._continuous(action))
@@ -263,7 +270,13 @@ class DriveEnv(gym.Env):
         terminated = bool(collision or off_road or goal)
         truncated = not terminated and state.time - self._t0 >= self.time_limit_s - 1e-6
         self._snap = snap
-        return self._observation(snap), float(reward), terminated, bool(truncated), self._info(snap, collision, off_road, goal)
+        return (
+            self._observation(snap),
+            float(reward),
+            terminated,
+            bool(truncated),
+            self._info(snap, collision, off_road, goal),
+        )
 
     def render(self):
         if self.render_mode != "rgb_array":

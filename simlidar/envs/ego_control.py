@@ -82,9 +82,7 @@ class KinematicBicycle:
             rx += radius * (math.sin(state.yaw + turn) - math.sin(state.yaw))
             ry -= radius * (math.cos(state.yaw + turn) - math.cos(state.yaw))
         yaw = math.atan2(math.sin(state.yaw + turn), math.cos(state.yaw + turn))
-        return replace(
-            state, x=rx + half * math.cos(yaw), y=ry + half * math.sin(yaw), yaw=yaw, speed=v1, steer=steer
-        )
+        return replace(state, x=rx + half * math.cos(yaw), y=ry + half * math.sin(yaw), yaw=yaw, speed=v1, steer=steer)
 
 
 class MetaAction(IntEnum):

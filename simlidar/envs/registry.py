@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+
 import gymnasium as gym
 
 from ..scenario import DEFAULT_SCENARIO, SUITE_PREFIX, shipped_scenarios, suite_scenarios
@@ -45,4 +47,11 @@ def make_vector_env(env: str, num_envs: int, **kwargs) -> gym.vector.AsyncVector
         raise ValueError(f"num_envs must be at least 1, got {num_envs}")
     if env not in gym.registry:
         raise ValueError(f"unknown env id {env!r} (known: {', '.join(sorted(env_ids()))})")
-    return gym.vector.AsyncVectorEnv([lambda: gym.make(env, **kwargs) for _ in range(num_envs)], context="spawn")
+    factory = functools.partial(_make, env, kwargs)
+    return gym.vector.AsyncVectorEnv([factory] * num_envs, context="spawn")
+
+
+def _make(env: str, kwargs: dict) -> gym.Env:
+    """One env in a subprocess, which has to register the ids again (a spawned process starts bare)."""
+    register_all()
+    return gym.make(env, **kwargs)

@@ -35,7 +35,9 @@ class RoutePath:
     def length(self) -> float:
         return float(self.s[-1])
 
-    def project(self, xy: np.ndarray, last: float = 0.0, behind: float = 10.0, ahead: float = 40.0) -> tuple[float, float]:
+    def project(
+        self, xy: np.ndarray, last: float = 0.0, behind: float = 10.0, ahead: float = 40.0
+    ) -> tuple[float, float]:
         """(progress m, lateral distance m) of world point ``xy`` (2,) near progress ``last``."""
         a, b = self.points[:-1], self.points[1:]
         lo = np.searchsorted(self.s, last - behind, side="right") - 1

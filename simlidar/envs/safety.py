@@ -14,7 +14,9 @@ HORIZON_S = 5.0  # TTC beyond this is reported as inf
 _REACH_M = 60.0  # actors farther than this cannot meet the ego within the horizon at urban speeds
 
 
-def min_time_to_collision(ego_box: np.ndarray, ego_velocity: np.ndarray, boxes: np.ndarray, velocities: np.ndarray) -> float:
+def min_time_to_collision(
+    ego_box: np.ndarray, ego_velocity: np.ndarray, boxes: np.ndarray, velocities: np.ndarray
+) -> float:
     """Constant-velocity TTC (s) of the ego box (5,) [x, y, l, w, yaw] moving at ``ego_velocity`` (2,)
     against actor boxes (N, 5) at ``velocities`` (N, 2); inf when none meets it within 5 s."""
     if not len(boxes):

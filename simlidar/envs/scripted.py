@@ -119,7 +119,8 @@ class EventPlayer:
             center=np.concatenate([state.center, np.column_stack([xy, size[:, 2] / 2.0])]),
             yaw=np.concatenate([state.yaw, yaw]),
             size=np.concatenate([state.size, size]),
-            velocity=np.concatenate([state.velocity, np.column_stack([speed * np.cos(yaw), speed * np.sin(yaw), np.zeros(n)])]),
+            velocity=np.concatenate([state.velocity, np.column_stack([speed * np.cos(yaw), speed * np.sin(yaw),
+                                                                      np.zeros(n)])]),
             segment=np.concatenate([state.segment, np.zeros(n, np.int32)]),
             jumped=np.concatenate([state.jumped, np.zeros(n, bool)]),
             ego=state.ego,
@@ -137,7 +138,10 @@ class EventPlayer:
             path, speed = _standing(route.point_at(event.at_m), route.heading_at(event.at_m))
             return ScriptedActor(aid, self.vtypes[p.vtype], path, speed, t)
         if isinstance(p, PedestrianCrossing):
-            ends = [_offset(route, event.at_m, -sign * p.offset_m), _offset(route, event.at_m, sign * (p.offset_m + 3.0))]
+            ends = [
+                _offset(route, event.at_m, -sign * p.offset_m),
+                _offset(route, event.at_m, sign * (p.offset_m + 3.0)),
+            ]
             return ScriptedActor(aid, self.vtypes["pedestrian"], RoutePath.from_points(np.array(ends)), p.speed_mps, t)
         if isinstance(p, RedLightRunner):
             eta = max(event.at_m - progress, 0.0) / max(ego_speed, 1.0)

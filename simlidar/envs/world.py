@@ -1,10 +1,10 @@
 """One scenario's world, run closed loop: built once, its SUMO traffic restarted every episode.
 
 The road network, static world mesh and map layers are made once per process and scenario network;
-the LiDAR (its Embree BVH) and actor meshes when the world is created, reused by every episode; an episode only writes fresh SUMO inputs for its
-seed (a fraction of a second) and runs them. Episodes keep the scenario's network (its own seed
-generates it) and vary everything else with the episode seed: traffic, the ego's random route,
-world furniture placement stays, sensor effects.
+the LiDAR (its Embree BVH) and actor meshes when the world is created, and reused by every episode.
+An episode only writes fresh SUMO inputs for its seed (a fraction of a second) and runs them: it
+keeps the scenario's network and static world (the scenario's own seed makes them) and varies the
+rest with the episode seed: traffic, the ego's random route, sensor effects.
 
 libsumo holds one simulation per process, so one episode runs per process at a time: worlds may
 coexist, and starting an episode in one ends the episode another was running; that one's next
@@ -149,6 +149,13 @@ class ClosedLoopWorld:
     ) -> Snapshot:
         """SUMO's next 0.1 s (the caller has moved the ego), with the sweep over it. ``merge`` adds
         actors SUMO does not drive (scripted ones) to the state before it is scanned."""
+        self.check_running()
+        self._step += 1
+        state = self.sim.step()
+        return self._snapshot(merge(state) if merge is not None else state, ego_pose_before, scan)
+
+    def check_running(self) -> None:
+        """Raise ``RuntimeError`` unless this world's episode holds SUMO (call before any libsumo command)."""
         if self.sim is None:
             if self.preempted:
                 raise RuntimeError(
@@ -156,9 +163,6 @@ class ClosedLoopWorld:
                     "one simulation per process): reset this env, or run envs in parallel with make_vector_env"
                 )
             raise RuntimeError("no episode running: call begin() first")
-        self._step += 1
-        state = self.sim.step()
-        return self._snapshot(merge(state) if merge is not None else state, ego_pose_before, scan)
 
     def end(self) -> None:
         """Stop the running episode, if any (SUMO closed, its inputs deleted)."""
@@ -219,7 +223,9 @@ class ClosedLoopWorld:
 
         def usable(edge: str) -> list[str]:
             lanes = [f"{edge}_{i}" for i in range(libsumo.edge.getLaneNumber(edge))]
-            ok = [lane for lane in lanes if not libsumo.lane.getAllowed(lane) or vclass in libsumo.lane.getAllowed(lane)]
+            ok = [
+                lane for lane in lanes if not libsumo.lane.getAllowed(lane) or vclass in libsumo.lane.getAllowed(lane)
+            ]
             return ok or lanes
 
         lane = usable(edges[0])[0]

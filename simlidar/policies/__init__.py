@@ -13,7 +13,18 @@ from .base import Mission, Policy
 from .planner import Obstacles, RulePlanner, oracle_obstacles
 from .simple import ConstantSpeed, Idle
 
-__all__ = ["POLICIES", "policy_names", "ConstantSpeed", "Idle", "Mission", "Obstacles", "Policy", "RulePlanner", "make_policy", "oracle_obstacles"]
+__all__ = [
+    "POLICIES",
+    "ConstantSpeed",
+    "Idle",
+    "Mission",
+    "Obstacles",
+    "Policy",
+    "RulePlanner",
+    "make_policy",
+    "oracle_obstacles",
+    "policy_names",
+]
 
 POLICIES = {"idle": Idle, "constant-speed": ConstantSpeed, "planner": RulePlanner}
 

@@ -30,8 +30,8 @@ _FUTURE_T = np.arange(1, 7) * 0.5  # s: predictions at 0.5 .. 3 s
 _IDM_A, _IDM_B, _IDM_S0, _IDM_T = 2.0, 3.0, 3.0, 1.4
 _LAT_ACCEL = 1.5  # m/s² in bends
 _CURVE_DECEL = 2.0  # m/s² braking before a bend
-_STOP_DECEL = 5.0
-_JERK = 12.0  # m/s³, the most the planner's command changes by  # a signal closer than v²/(2·this) is passed rather than braked for
+_STOP_DECEL = 5.0  # a signal closer than v²/(2·this) is passed rather than braked for
+_JERK = 12.0  # m/s³, the most the planner's command changes by
 
 
 @dataclass(frozen=True)
@@ -47,7 +47,8 @@ class Obstacles:
 
 
 def oracle_obstacles(obs: dict[str, np.ndarray], info) -> Obstacles:
-    """Ground truth from ``obs["objects"]`` (the env made with ``oracle_objects=True``), predicted at constant velocity."""
+    """Ground truth from ``obs["objects"]`` (the env made with ``oracle_objects=True``), predicted at
+    constant velocity."""
     rows = obs["objects"]
     rows = rows[rows[:, 0] > 0.5]
     xy, v = rows[:, 2:4].astype(np.float64), rows[:, 7:9].astype(np.float64)

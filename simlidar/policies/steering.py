@@ -11,7 +11,9 @@ from ..envs.route import RoutePath
 __all__ = ["pure_pursuit"]
 
 
-def pure_pursuit(route: RoutePath, x: float, y: float, yaw: float, speed: float, progress: float, wheelbase: float) -> float:
+def pure_pursuit(
+    route: RoutePath, x: float, y: float, yaw: float, speed: float, progress: float, wheelbase: float
+) -> float:
     """Front-wheel angle (rad) towards the route point ``3 + 0.5 · speed`` m (clamped to 4..15) ahead
     of ``progress``, for an ego whose box centre is at (x, y) heading ``yaw``."""
     lookahead = float(np.clip(3.0 + 0.5 * speed, 4.0, 15.0))

@@ -208,8 +208,11 @@ class TrafficSim:
         """The traffic at :attr:`time`, from the subscription results."""
         if self._steps == 0:
             raise RuntimeError("no state before the first step")
-        vehicles = libsumo.vehicle.getAllSubscriptionResults()
-        persons = libsumo.person.getAllSubscriptionResults()
+        # only actors that departed in this simulation: libsumo can keep a closed simulation's
+        # subscriptions alive under the same ids, with invalid values until the id departs again
+        tracked = self._tracks
+        vehicles = {k: v for k, v in libsumo.vehicle.getAllSubscriptionResults().items() if k in tracked and _placed(v)}
+        persons = {k: v for k, v in libsumo.person.getAllSubscriptionResults().items() if k in tracked}
         ego_id = self.inputs.ego_id
         ego_result = vehicles.get(ego_id) if ego_id not in self._teleporting else None
         v_ids = [i for i in vehicles if i not in self._teleporting and (self.include_ego or i != ego_id)]
@@ -260,6 +263,11 @@ class TrafficSim:
             jumped=jumped,
             ego=ego,
         )
+
+
+def _placed(result: dict) -> bool:
+    """The vehicle has a position (SUMO reports an invalid 2D one for a vehicle not on the road)."""
+    return len(result[_V.VAR_POSITION3D]) == 3
 
 
 def _vehicle_rows(results: list[dict]) -> tuple[np.ndarray, list[str], list[str]]:

@@ -1,0 +1,70 @@
+"""Closed-loop runs: the careless policy fails the suite's easy scenario and the oracle planner passes
+it; the command writes the documented report and refuses bad input before running anything."""
+
+import json
+
+import pytest
+
+from simlidar.cli import main
+from simlidar.closedloop.runner import run_scenario
+from simlidar.policies import make_policy, policy_names
+from simlidar.scenario import load
+
+
+@pytest.mark.parametrize("policy, passes", [("constant-speed", False), ("idle", False), ("planner", True)])
+def test_careless_policies_fail_and_the_oracle_planner_passes_the_easy_scenario(policy, passes):
+    (result,) = run_scenario(load("suite/stopped-vehicle"), make_policy(policy), episodes=1, seed=0)
+    assert result.passed is passes
+    if passes:
+        assert not result.trace.collided.any() and result.end == "time"
+        assert result.frames is None  # frames are kept only for failures
+    else:
+        assert result.end == "collision" and not result.verdicts["no_collision"].passed
+        assert result.frames is not None and result.frames.ndim == 4
+
+
+def test_closed_loop_writes_the_report_schema_and_a_failure_animation(tmp_path, capsys):
+    out = tmp_path / "cl"
+    assert main(["closed-loop", "suite/stopped-vehicle", "--policy", "constant-speed", "--out", str(out)]) == 0
+    report = json.loads((out / "report.json").read_text())
+    assert set(report) == {"policy", "scenarios"} and report["policy"] == "constant-speed"
+    (entry,) = report["scenarios"]
+    assert set(entry) == {"scenario", "episodes", "passed", "criteria", "collision_rate", "min_ttc_s",
+                          "mean_progress_m", "max_jerk"}  # fmt: skip
+    assert entry["scenario"] == "suite/stopped-vehicle" and entry["episodes"] == 1 and entry["passed"] == 0
+    assert entry["collision_rate"] == 1.0
+    assert set(entry["criteria"]) == {
+        "no_collision",
+        "min_ttc_s",
+        "stay_on_road",
+        "route_completion",
+        "max_lateral_accel",
+    }
+    for c in entry["criteria"].values():
+        assert set(c) == {"threshold", "passed", "worst"}
+    assert entry["criteria"]["no_collision"]["passed"] == 0
+    gifs = list((out / "failures").glob("*.gif"))
+    assert len(gifs) == 1 and gifs[0].read_bytes()[:6] == b"GIF89a"
+    assert "report.md" in capsys.readouterr().out and (out / "report.md").is_file()
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["no-such-scenario"], "unknown scenario"),
+        (["urban-grid"], "sets no [criteria]"),
+        (["suite/stopped-vehicle", "--policy", "reckless"], "unknown policy"),
+        (["suite/stopped-vehicle", "--policy", "idle", "--checkpoint", "x.pt"], "takes no --checkpoint"),
+        (["suite/stopped-vehicle", "--compare"], "needs --checkpoint"),
+        (["suite/stopped-vehicle", "--episodes", "0"], "--episodes"),
+    ],
+)
+def test_bad_input_is_one_clear_error_and_nothing_written(tmp_path, capsys, args, message):
+    out = tmp_path / "cl"
+    assert main(["closed-loop", *args, "--out", str(out)]) == 2
+    assert message in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_policy_names_include_the_model_from_its_entry_point():
+    assert {"idle", "constant-speed", "planner", "planner-model"} <= set(policy_names())

@@ -1,0 +1,112 @@
+"""DriveEnv: Gymnasium's checker on every id, seeding, termination, bad actions, the vector env."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import simlidar.envs
+from simlidar.envs import DriveEnv, MetaAction, env_ids, make_vector_env
+
+
+@pytest.mark.parametrize("env_id", sorted(env_ids()))
+def test_check_env_passes_for_every_registered_id(env_id):
+    env = gym.make(env_id, render_mode="rgb_array", oracle_objects=True, oracle_points=True, points=True)
+    try:
+        check_env(env.unwrapped)
+    finally:
+        env.close()
+        env.close()  # twice is fine
+
+
+def test_the_same_seed_gives_the_same_episode():
+    env = DriveEnv("suite/stopped-vehicle", oracle_objects=True)
+    try:
+        runs = []
+        for _ in range(2):
+            obs, _ = env.reset(seed=5)
+            trace = [obs]
+            for k in range(12):
+                obs, reward, *_ = env.step(np.array([0.5, 0.05 * np.sin(k)], np.float32))
+                trace.append({**obs, "reward": np.float64(reward)})
+            runs.append(trace)
+        for a, b in zip(*runs, strict=True):
+            for key in a:
+                np.testing.assert_array_equal(a[key], b[key], err_msg=key)
+        other, _ = env.reset(seed=6)
+        assert not np.array_equal(other["lidar"], runs[0][0]["lidar"])  # another seed, another episode
+    finally:
+        env.close()
+
+
+def test_a_scripted_collision_terminates_with_the_flag():
+    env = DriveEnv("suite/stopped-vehicle")
+    try:
+        env.reset(seed=0)
+        for _ in range(200):
+            _, reward, terminated, truncated, info = env.step(np.array([1.0, 0.0], np.float32))
+            if terminated or truncated:
+                break
+        assert terminated and info["collision"]
+        assert reward < -50.0  # the collision penalty
+    finally:
+        env.close()
+
+
+def test_actions_outside_the_box_are_clipped_and_nan_is_refused():
+    env = DriveEnv("suite/stopped-vehicle")
+    try:
+        env.reset(seed=1)
+        _, _, _, _, a = env.step(np.array([100.0, 0.0]))  # clipped to +3 m/s²
+        env.reset(seed=1)
+        _, _, _, _, b = env.step(np.array([3.0, 0.0]))
+        assert a["ego"].speed == b["ego"].speed
+        with pytest.raises(ValueError, match="NaN"):
+            env.step(np.array([np.nan, 0.0]))
+        with pytest.raises(ValueError, match="shape"):
+            env.step(np.array([1.0, 0.0, 0.0]))
+    finally:
+        env.close()
+    meta = DriveEnv("suite/stopped-vehicle", action="meta")
+    try:
+        meta.reset(seed=1)
+        meta.step(MetaAction.SLOWER)
+        with pytest.raises(ValueError, match="meta action"):
+            meta.step(7)
+    finally:
+        meta.close()
+
+
+def test_a_second_env_ends_the_first_ones_episode_with_a_clear_error():
+    a, b = DriveEnv("suite/stopped-vehicle"), DriveEnv("suite/stopped-vehicle")
+    try:
+        a.reset(seed=0)
+        b.reset(seed=0)
+        b.step(np.zeros(2, np.float32))
+        with pytest.raises(RuntimeError, match="one simulation per process"):
+            a.step(np.zeros(2, np.float32))
+        a.reset(seed=0)  # and it can start again
+        a.step(np.zeros(2, np.float32))
+    finally:
+        a.close()
+        b.close()
+
+
+def test_the_vector_env_steps_two_worlds_in_parallel():
+    envs = make_vector_env("simlidar/SuiteStoppedVehicle-v0", 2)
+    try:
+        obs, _ = envs.reset(seed=[0, 1])
+        assert obs["lidar"].shape[0] == 2
+        for _ in range(3):
+            obs, reward, *_ = envs.step(np.zeros((2, 2), np.float32))
+        assert reward.shape == (2,) and obs["ego"].shape == (2, 4)
+        assert not np.array_equal(obs["lidar"][0], obs["lidar"][1])  # two seeds, two worlds
+    finally:
+        envs.close()
+
+
+def test_registration_is_in_the_simlidar_namespace():
+    assert "simlidar/UrbanDrive-v0" in gym.registry
+    assert simlidar.envs.env_id("suite/cut-in", "meta") == "simlidar/SuiteCutInMeta-v0"
+    with pytest.raises(ValueError, match="unknown env id"):
+        make_vector_env("simlidar/Nope-v0", 2)
