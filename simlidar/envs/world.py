@@ -50,13 +50,18 @@ _EGO_WAIT_S = 10.0
 
 @dataclass(frozen=True, eq=False)
 class Snapshot:
-    """The world at one 0.1 s step: the traffic (ego excluded from its arrays), track ids (N,),
-    box sizes of the meshes (N, 3), and the sweep that ended at this instant (None when not scanned)."""
+    """The world at one 0.1 s step: the traffic (ego excluded from its arrays), track ids (N,), and
+    the sweep that ended at this instant (None when not scanned)."""
 
     state: TrafficState
     tracks: np.ndarray
-    sizes: np.ndarray
     sweep: Sweep | None
+
+
+def _rows(state: TrafficState, mask: np.ndarray) -> TrafficState:
+    """The actors of ``state`` where ``mask`` (N,) is True."""
+    fields = ("ids", "semantic", "vtype", "vclass", "center", "yaw", "size", "velocity", "segment", "jumped")
+    return replace(state, **{f: getattr(state, f)[mask] for f in fields})
 
 
 _PARTS_DIR: Path | None = None  # networks of the cached static parts, removed when the process exits
@@ -188,28 +193,33 @@ class ClosedLoopWorld:
 
     def _snapshot(self, state: TrafficState, ego_pose_before: np.ndarray | None, scan: bool) -> Snapshot:
         tracks = self._registry(state)
-        index, sizes, poses = self.meshes(state)
+        # Only actors the sensor can reach get meshes (a walker far away does not need its gait phase);
+        # every actor keeps its track id.
+        near = np.zeros(len(state), bool)
+        if state.ego is not None and len(state):
+            reach = self.spec.max_range + 20.0
+            near = np.linalg.norm(state.center[:, :2] - state.ego.center[:2], axis=1) <= reach
+        index, sizes, poses = self.meshes(_rows(state, near))
         sweep = None
         if scan and state.ego is not None:
-            sweep = self._sweep(state, tracks, index, poses, ego_pose_before)
-        self._last = (state, tracks, poses)
-        return Snapshot(state, tracks, sizes, sweep)
+            sweep = self._sweep(state, tracks[near], index, poses, ego_pose_before, state.jumped[near])
+        self._last = (tracks[near], poses)
+        return Snapshot(state, tracks, sweep)
 
-    def _sweep(self, state, tracks, index, poses, ego_pose_before) -> Sweep:
+    def _sweep(self, state, tracks, index, poses, ego_pose_before, jumped) -> Sweep:
         """The rotation that ends now, ego and actors interpolated over it (the rolling shutter)."""
         spec = self.spec
         ego = state.ego
         back = 1.0 - spec.period / FRAME_PERIOD  # the sweep spans the last `period` s before now
         ego_start = ego.pose if ego_pose_before is None or ego.jumped else interpolate(ego_pose_before, ego.pose, back)
         start = poses.copy()
-        if self._last is not None and len(self._last[1]):
-            _, last_tracks, last_poses = self._last
+        if self._last is not None and len(self._last[0]) and len(tracks):
+            last_tracks, last_poses = self._last
             order = np.argsort(last_tracks)
             pos = np.clip(np.searchsorted(last_tracks[order], tracks), 0, len(order) - 1)
-            seen = (last_tracks[order[pos]] == tracks) & ~state.jumped
+            seen = (last_tracks[order[pos]] == tracks) & ~jumped
             start[seen] = interpolate(last_poses[order[pos[seen]]], poses[seen], back)
-        near = np.flatnonzero(np.linalg.norm(state.center[:, :2] - ego.center[:2], axis=1) <= spec.max_range + 20.0)
-        actors = ActorPoses(index[near], tracks[near], start[near], poses[near])
+        actors = ActorPoses(index, tracks, start, poses)
         rng = np.random.default_rng([self._seed, self._step])
         effects = Effects.ideal() if self.ideal else Effects()
         return self.lidar.sweep(
