@@ -140,4 +140,5 @@ def _write(study: str, base, out: Path, rows: list[StudyRow]) -> None:
     _, _, table = STUDY_NAMES[study]
     with atomic_write(out / f"{study}.md") as f:
         f.write(study_markdown(study, table, base, rows).encode())
-    study_plot(rows, out / f"{study}.png", f"{study} ({base.config}, {budget})")
+    spent = f"{base.steps} steps" if base.steps is not None else f"{base.minutes} minutes"
+    study_plot(rows, out / f"{study}.png", f"{study} ({base.config}, {spent} per variant)")
