@@ -33,10 +33,15 @@ class ActorMeshes:
         self._engine_asset: dict[int, int] = {}  # id(Asset) -> index among the LiDAR's assets
         self._vtypes = {v.name: v for v in vtypes}
         self._travelled: dict[str, float] = {}  # SUMO id -> metres, for walking and pedalling poses
+        # per actor, what does not change over its life: its kind, and its asset for each pose it shows
+        self._kind: dict[str, str] = {}
+        self._memo: dict[tuple, tuple[int, tuple[float, float, float]]] = {}
 
     def new_sequence(self) -> None:
         """Forget the distances travelled: the next state starts another sequence (assets are kept)."""
         self._travelled.clear()
+        self._kind.clear()
+        self._memo.clear()
 
     def __call__(self, state: TrafficState) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Each actor's LiDAR asset index (N,), label box size (N, 3) and pose actor -> world (N, 4, 4)."""
@@ -45,15 +50,20 @@ class ActorMeshes:
         speeds = np.linalg.norm(state.velocity, axis=1)
         rows = zip(state.ids.tolist(), state.vtype.tolist(), state.vclass.tolist(), strict=True)
         for i, (actor, vtype_name, vclass) in enumerate(rows):
-            vtype = self._vtypes.get(vtype_name)
-            kind = kind_for_vtype(vclass, vtype.gui_shape if vtype else None)
+            kind = self._kind.get(actor)
+            if kind is None:
+                vtype = self._vtypes.get(vtype_name)
+                kind = self._kind[actor] = kind_for_vtype(vclass, vtype.gui_shape if vtype else None)
             size = tuple(float(v) for v in state.size[i])
             distance = self._travelled[actor] = self._travelled.get(actor, 0.0) + speeds[i] * FRAME_PERIOD
             phase = phase_for_distance(kind, distance, size, bool(speeds[i] > 0.1))
-            asset = self.library.for_actor(actor, kind, *size, phase=phase, salt=self.salt)
-            if id(asset) not in self._engine_asset:
-                self._engine_asset[id(asset)] = self.lidar.add_asset(asset.mesh)
-            index[i] = self._engine_asset[id(asset)]
-            sizes[i] = asset.size
+            key = (actor, size, phase)
+            hit = self._memo.get(key)
+            if hit is None:  # first time this actor shows this pose: find (or build) its asset
+                asset = self.library.for_actor(actor, kind, *size, phase=phase, salt=self.salt)
+                if id(asset) not in self._engine_asset:
+                    self._engine_asset[id(asset)] = self.lidar.add_asset(asset.mesh)
+                hit = self._memo[key] = (self._engine_asset[id(asset)], asset.size)
+            index[i], sizes[i] = hit
         poses = pose_from_xyz_yaw(state.center[:, 0], state.center[:, 1], state.center[:, 2], state.yaw)
         return index, sizes, poses
