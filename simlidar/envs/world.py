@@ -199,7 +199,7 @@ class ClosedLoopWorld:
         if state.ego is not None and len(state):
             reach = self.spec.max_range + 20.0
             near = np.linalg.norm(state.center[:, :2] - state.ego.center[:2], axis=1) <= reach
-        index, sizes, poses = self.meshes(_rows(state, near))
+        index, _, poses = self.meshes(_rows(state, near))
         sweep = None
         if scan and state.ego is not None:
             sweep = self._sweep(state, tracks[near], index, poses, ego_pose_before, state.jumped[near])
