@@ -42,7 +42,8 @@ def detections_to_obstacles(dets: FrameDetections, sensor_to_ego: np.ndarray, dt
         return transform_points(sensor_to_ego, np.column_stack([flat, np.zeros(len(flat))]))[:, :2].reshape(xy.shape)
 
     times = (np.arange(horizon) + 1) * dt
-    pick = np.flatnonzero(np.isclose((times / 0.5) % 1.0, 0.0) | np.isclose((times / 0.5) % 1.0, 1.0))
+    every = max(round(0.5 / dt), 1)  # the planner reasons in half seconds: waypoints 0.5, 1.0, ... s ahead
+    pick = np.arange(every - 1, horizon, every)
     return Obstacles(to_ego(boxes[:, :2]), boxes[:, 2].copy(), boxes[:, 3].copy(),
                      to_ego(way[:, pick]) if n else np.zeros((0, len(pick), 2)), times[pick])  # fmt: skip
 

@@ -208,15 +208,21 @@ def map_raster(ref: FrameLike, config: MVFuseNetConfig) -> np.ndarray:
     return raster
 
 
-def window_inputs(frames: Sequence[FrameLike], elevation, config: MVFuseNetConfig) -> ModelInputs:
-    """The model's inputs (a batch of one) from ``config.num_sweeps`` frames, oldest first, for inference:
-    only their sweeps, poses, timestamps and map are read (no labels)."""
+def _window(frames: Sequence[FrameLike], config: MVFuseNetConfig, what: str) -> list[FrameLike]:
+    """``frames`` as a list, checked to be ``config.num_sweeps`` of them with increasing timestamps."""
     frames = list(frames)
     if len(frames) != config.num_sweeps:
-        raise ValueError(f"a window needs {config.num_sweeps} frames, got {len(frames)}")
+        raise ValueError(f"{what} needs {config.num_sweeps} frames, got {len(frames)}")
     times = np.array([f.timestamp for f in frames], dtype=np.float64)
     if not np.all(np.isfinite(times)) or np.any(np.diff(times) <= 0):
         raise ValueError(f"frame timestamps must be finite and strictly increasing, got {times.tolist()}")
+    return frames
+
+
+def window_inputs(frames: Sequence[FrameLike], elevation, config: MVFuseNetConfig) -> ModelInputs:
+    """The model's inputs (a batch of one) from ``config.num_sweeps`` frames, oldest first, for inference:
+    only their sweeps, poses, timestamps and map are read (no labels)."""
+    frames = _window(frames, config, "a window")
     features, valid, to_ref = rv_inputs(frames, check_elevation(elevation, config.rv.height), config.rv.width)
     raster = torch.from_numpy(map_raster(frames[-1], config))
     return ModelInputs(features[None], valid[None], to_ref[None], raster[None])
@@ -233,12 +239,7 @@ def build_sample(
     elevation: the sensor's beam elevation table (H,) radians, descending (``dataset.sensor.elevation``).
     augmentation: a (4, 4) transform from ``random_transform`` to apply (training), or None.
     """
-    frames = list(frames)
-    if len(frames) != config.num_sweeps:
-        raise ValueError(f"a sample needs {config.num_sweeps} frames, got {len(frames)}")
-    times = np.array([f.timestamp for f in frames], dtype=np.float64)
-    if not np.all(np.isfinite(times)) or np.any(np.diff(times) <= 0):
-        raise ValueError(f"frame timestamps must be finite and strictly increasing, got {times.tolist()}")
+    frames = _window(frames, config, "a sample")
     e = check_elevation(elevation, config.rv.height)
     a = np.eye(4) if augmentation is None else np.asarray(augmentation, dtype=np.float64)
     if augmentation is not None:

@@ -50,6 +50,25 @@ def mission_of(env) -> Any:
     return Mission(drive.world.route, ego.length, ego.width, drive.limits, speed, drive.world.map, drive.sensor)
 
 
+def _trace_row(info: dict) -> tuple:
+    """One step of the trace from the env's info: the columns of :class:`EpisodeTrace`, in order."""
+    e = info["ego"]
+    hit = info["collision"] or info["off_road"]  # an actor's box, or a kerb or building plot
+    return (
+        info["time"],
+        e.x,
+        e.y,
+        e.yaw,
+        e.speed,
+        e.accel,
+        e.yaw_rate,
+        e.progress_m,
+        info["ttc_s"],
+        hit,
+        info["on_road"],
+    )
+
+
 def run_episode(env, policy, seed: int, keep_frames: bool = True) -> EpisodeResult:
     """Reset ``env`` with ``seed`` and drive ``policy`` until the episode ends."""
     obs, info = env.reset(seed=seed)
@@ -59,9 +78,7 @@ def run_episode(env, policy, seed: int, keep_frames: bool = True) -> EpisodeResu
     end = "time"
     step = 0
     while True:
-        e = info["ego"]
-        rows.append((info["time"], e.x, e.y, e.yaw, e.speed, e.accel, e.yaw_rate, e.progress_m, info["ttc_s"],
-                     info["collision"] or info["off_road"], info["on_road"]))  # fmt: skip
+        rows.append(_trace_row(info))
         if keep_frames and step % FRAME_EVERY == 0:
             frames.append(env.render())
             del frames[:-FRAMES_KEPT]
@@ -72,9 +89,7 @@ def run_episode(env, policy, seed: int, keep_frames: bool = True) -> EpisodeResu
                 end = "ego_removed"
             else:
                 end = next((k for k in ("collision", "off_road", "goal") if info[k]), "time")
-                e = info["ego"]
-                rows.append((info["time"], e.x, e.y, e.yaw, e.speed, e.accel, e.yaw_rate, e.progress_m,
-                             info["ttc_s"], info["collision"] or info["off_road"], info["on_road"]))  # fmt: skip
+                rows.append(_trace_row(info))
                 if keep_frames:
                     frames.append(env.render())
             break

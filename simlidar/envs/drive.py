@@ -13,7 +13,7 @@ import numpy as np
 from gymnasium import spaces
 
 from ..classes import Semantic
-from ..geometry import bev_boxes_overlap, center_to_sumo, pose_from_xyz_yaw
+from ..geometry import bev_boxes, bev_boxes_overlap, center_to_sumo, pose_from_xyz_yaw, wrap_angle
 from ..scenario import FRAME_PERIOD, Scenario
 from ..scenario import load as load_scenario
 from ..world.areas import AreaBit
@@ -250,7 +250,7 @@ class DriveEnv(gym.Env):
             info["ego_removed"] = True
             return self._last_obs, 0.0, True, False, info
         prev = self._readout
-        yaw_rate = float(_wrap(state.ego.yaw - prev.yaw)) / FRAME_PERIOD
+        yaw_rate = float(wrap_angle(state.ego.yaw - prev.yaw)) / FRAME_PERIOD
         speed = float(np.linalg.norm(state.ego.velocity[:2])) if self.action_kind == "meta" else self._ego.speed
         accel = (speed - prev.speed) / FRAME_PERIOD
         progress, _ = self.world.route.project(state.ego.center[:2], prev.progress_m)
@@ -259,7 +259,8 @@ class DriveEnv(gym.Env):
             float(state.ego.center[0]), float(state.ego.center[1]), state.ego.yaw, speed, accel, yaw_rate,
             (accel - prev.accel) / FRAME_PERIOD, progress,
         )  # fmt: skip
-        collision = self._collides(snap)
+        boxes = bev_boxes(state.boxes)  # (N, 5), for the collision check and the TTC alike
+        collision = self._collides(state.ego, boxes)
         off_road = self._off_road(state.ego)
         goal = progress >= self.world.route.length - 5.0
         w = self.weights
@@ -275,7 +276,7 @@ class DriveEnv(gym.Env):
             float(reward),
             terminated,
             bool(truncated),
-            self._info(snap, collision, off_road, goal),
+            self._info(snap, collision, off_road, goal, boxes),
         )
 
     def render(self):
@@ -330,12 +331,9 @@ class DriveEnv(gym.Env):
     def _ego_box(self, ego) -> np.ndarray:
         return np.array([ego.center[0], ego.center[1], ego.size[0], ego.size[1], ego.yaw])
 
-    def _collides(self, snap: Snapshot) -> bool:
-        state = snap.state
-        if not len(state):
-            return False
-        boxes = np.column_stack([state.center[:, :2], state.size[:, :2], state.yaw])
-        return bool(bev_boxes_overlap(self._ego_box(state.ego)[None], boxes).any())
+    def _collides(self, ego, boxes: np.ndarray) -> bool:
+        """The ego's box overlaps one of the actors' BEV ``boxes`` (N, 5)."""
+        return bool(len(boxes)) and bool(bev_boxes_overlap(self._ego_box(ego)[None], boxes).any())
 
     def _off_road(self, ego) -> bool:
         """A wheel (not the body, which overhangs a kerb harmlessly) is off the carriageway."""
@@ -381,17 +379,19 @@ class DriveEnv(gym.Env):
         inside = inside[np.argsort(np.linalg.norm(local[inside], axis=1), kind="stable")][: self.max_objects]
         v = state.velocity[inside, :2] @ np.array([[c, -s], [s, c]])
         rows = np.column_stack([
-            np.ones(len(inside)), state.semantic[inside], local[inside], _wrap(state.yaw[inside] - ego.yaw),
+            np.ones(len(inside)), state.semantic[inside], local[inside], wrap_angle(state.yaw[inside] - ego.yaw),
             np.minimum(state.size[inside, :2], _MAX_SIZE), np.clip(v, -_MAX_SPEED, _MAX_SPEED),
         ])  # fmt: skip
         out[: len(inside)] = rows
         return out
 
-    def _info(self, snap: Snapshot, collision: bool, off_road: bool, goal: bool) -> dict[str, Any]:
+    def _info(
+        self, snap: Snapshot, collision: bool, off_road: bool, goal: bool, boxes: np.ndarray | None = None
+    ) -> dict[str, Any]:
         state, r = snap.state, self._readout
         ttc = math.inf
         if state.ego is not None and len(state):
-            boxes = np.column_stack([state.center[:, :2], state.size[:, :2], state.yaw])
+            boxes = bev_boxes(state.boxes) if boxes is None else boxes
             heading = np.array([math.cos(state.ego.yaw), math.sin(state.ego.yaw)])
             ttc = min_time_to_collision(self._ego_box(state.ego), heading * r.speed, boxes, state.velocity[:, :2])
         on_road, signal = False, None
@@ -411,7 +411,3 @@ class DriveEnv(gym.Env):
             "ttc_s": float(ttc),
             "route_length_m": self.world.route.length if self.world.route is not None else 0.0,
         }
-
-
-def _wrap(a):
-    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..geometry import wrap_angle
 from .base import Mission
 from .steering import pure_pursuit
 
@@ -67,7 +68,7 @@ def _heading_change(route, progress: float, s: np.ndarray, span: float = 5.0) ->
     """|heading change| (rad) of the route over ``span`` m from each of ``progress + s``."""
     a = np.array([route.heading_at(progress + v) for v in s])
     b = np.array([route.heading_at(progress + v + span) for v in s])
-    return np.abs((b - a + np.pi) % (2 * np.pi) - np.pi)
+    return np.abs(wrap_angle(b - a))
 
 
 class RulePlanner:
