@@ -6,6 +6,8 @@ the route ahead), without matplotlib, so rendering every step of an episode cost
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from ..classes import Semantic
@@ -31,6 +33,14 @@ def _cells(local_xy: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray, np.nda
     col = np.floor((half - local_xy[:, 1]) / RESOLUTION_M).astype(np.int64)
     inside = (row >= 0) & (row < n) & (col >= 0) & (col < n)
     return row, col, inside
+
+
+@functools.cache
+def _cell_centres(n: int) -> np.ndarray:
+    """(n², 3) centres of the picture's cells in the ego frame, row-major (x from the row, y from the column)."""
+    centres = SIZE_M / 2.0 - (np.arange(n) + 0.5) * RESOLUTION_M
+    xy = np.stack(np.meshgrid(centres, centres, indexing="ij"), axis=-1).reshape(-1, 2)
+    return np.column_stack([xy, np.zeros(len(xy))])
 
 
 def render_bev(snap, world, readout) -> np.ndarray:
@@ -60,8 +70,6 @@ def render_bev(snap, world, readout) -> np.ndarray:
         img[r[ok], c[ok]] = (235, 235, 235)
     # boxes: fill every cell whose centre lies inside (ego last, on top)
     half = SIZE_M / 2.0
-    centres = half - (np.arange(n) + 0.5) * RESOLUTION_M
-    grid = np.stack(np.meshgrid(centres, centres, indexing="ij"), axis=-1).reshape(-1, 2)  # (row x, col y)
     boxes, colours = [], []
     if len(state):
         local = transform_points(to_local, state.center)
@@ -74,7 +82,7 @@ def render_bev(snap, world, readout) -> np.ndarray:
         boxes.append([0.0, 0.0, 0.0, ego.size[0], ego.size[1], 1.0, 0.0])
         colours.append(_EGO_RGB)
     if boxes:
-        inside = points_in_boxes(np.column_stack([grid, np.zeros(len(grid))]), np.asarray(boxes))
+        inside = points_in_boxes(_cell_centres(n), np.asarray(boxes))
         flat = img.reshape(-1, 3)
         for k, colour in enumerate(colours):
             flat[inside[:, k]] = colour
