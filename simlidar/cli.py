@@ -102,8 +102,15 @@ def _cmd_generate(args: argparse.Namespace) -> None:
     from .generate import generate, make_plan
 
     scenario = scenarios.load(args.scenario)  # validated in full before anything is written
-    out = Path(args.out)
-    if out.exists() and not out.is_dir():
+    out_text = str(args.out)
+    is_url = "://" in out_text
+    if is_url and args.ray is None:
+        if not out_text.startswith("file://"):
+            raise UsageError(f"--out {out_text}: an object-store URL needs --ray (local runs write local paths)")
+        out_text = out_text.removeprefix("file://")
+        is_url = False
+    out = Path(out_text)
+    if not is_url and out.exists() and not out.is_dir():
         raise UsageError(f"--out exists and is not a directory: {out}")
     plan = make_plan(
         scenario,
@@ -113,10 +120,18 @@ def _cmd_generate(args: argparse.Namespace) -> None:
         frames_per_sequence=args.frames_per_sequence,
         frames_per_shard=args.frames_per_shard,
         ideal=args.ideal,
+        sensor=args.sensor,
     )
-    label = f"{scenario.name} -> {out}"
+    label = f"{scenario.name} -> {out_text}"
     with tqdm(total=plan.frames, unit="frame", desc=label, dynamic_ncols=True, disable=args.quiet) as bar:
-        manifest = generate(out, plan, workers=args.workers, cache_dir=args.cache, progress=bar.update)
+        if args.ray is not None:
+            from .distributed import generate_on_ray
+
+            manifest = generate_on_ray(
+                out_text, plan, address=args.ray or None, cache_dir=args.cache, progress=bar.update
+            )
+        else:
+            manifest = generate(out, plan, workers=args.workers, cache_dir=args.cache, progress=bar.update)
     written = sum(manifest["frames_written"])
     short = [
         (s["index"], s["frames"], n)
@@ -128,7 +143,7 @@ def _cmd_generate(args: argparse.Namespace) -> None:
             f"sequence {index}: the ego left the road after {n} of {planned} frames (see its events.json)",
             file=sys.stderr,
         )
-    print(f"{out}: {written} frames in {len(plan.sequences)} sequence(s), {scenario.sensor.preset}, seed {plan.seed}")
+    print(f"{out_text}: {written} frames in {len(plan.sequences)} sequence(s), {plan.spec.name}, seed {plan.seed}")
 
 
 def _cmd_validate(args: argparse.Namespace) -> None:
@@ -227,7 +242,9 @@ def _parser() -> argparse.ArgumentParser:
 
     gen = sub.add_parser("generate", help="a labelled dataset from a scenario (default: the embedded urban grid)")
     gen.add_argument("scenario", nargs="?", default=None, help="a shipped scenario's name or a scenario .toml")
-    gen.add_argument("--out", required=True, help="dataset directory (created; a rerun resumes it)")
+    gen.add_argument(
+        "--out", required=True, help="dataset directory (created; a rerun resumes it); with --ray also an fsspec URL"
+    )
     gen.add_argument(
         "--frames", type=_positive_int, default=None, help="frames in all (default: the scenario's duration)"
     )
@@ -243,7 +260,21 @@ def _parser() -> argparse.ArgumentParser:
     gen.add_argument(
         "--cache", type=Path, default=None, help="world cache directory (default $SIMLIDAR_CACHE or ~/.cache/simlidar)"
     )
+    gen.add_argument(
+        "--sensor",
+        default=None,
+        metavar="PRESET_OR_FILE",
+        help=f"sensor in place of the scenario's: a preset ({', '.join(known_presets())}) or a spec .toml",
+    )
     gen.add_argument("--ideal", action="store_true", help="sensor effects off (no noise or drop): exact geometry")
+    gen.add_argument(
+        "--ray",
+        nargs="?",
+        const="",
+        default=None,
+        metavar="ADDRESS",
+        help="sequences as Ray tasks: a local Ray without ADDRESS, else that cluster (extra [distributed])",
+    )
     gen.add_argument("--quiet", action="store_true", help="no progress bar")
     gen.set_defaults(run=_cmd_generate)
 
@@ -263,9 +294,13 @@ def _parser() -> argparse.ArgumentParser:
     info.add_argument("dir", help="dataset directory")
     info.set_defaults(run=_cmd_info)
 
-    from .closedloop.commands import add_commands
+    from .closedloop.commands import add_commands as add_closed_loop_commands
+    from .export.commands import add_commands as add_export_commands
+    from .viewer.commands import add_commands as add_viewer_commands
 
-    add_commands(sub)
+    add_closed_loop_commands(sub)
+    add_export_commands(sub)
+    add_viewer_commands(sub)
     return parser
 
 

@@ -37,7 +37,17 @@ from .io import atomic_write, sha256_file
 from .scenario import FRAME_PERIOD, FUTURE_HORIZON, Scenario
 from .sensor import Effects, LidarSpec, load_spec, mount_pose
 
-__all__ = ["GenerationError", "GenerationPlan", "SequencePlan", "generate", "make_plan", "scenario_spec"]
+__all__ = [
+    "GenerationError",
+    "GenerationPlan",
+    "SequencePlan",
+    "finish_dataset",
+    "generate",
+    "make_plan",
+    "prepare_output",
+    "run_sequence",
+    "scenario_spec",
+]
 
 DEFAULT_FRAMES_PER_SHARD = 50
 SEQUENCE_DONE = "sequence.json"
@@ -74,10 +84,16 @@ class GenerationPlan:
     frames_per_shard: int
     sequences: tuple[SequencePlan, ...]
     ideal: bool = False  # sensor effects off: exact geometry (simlidar.sensor.Effects.ideal)
+    sensor: LidarSpec | None = None  # `generate --sensor`: replaces the scenario's sensor (None: the scenario's)
+
+    @property
+    def spec(self) -> LidarSpec:
+        """The sensor every sequence is swept with."""
+        return self.sensor if self.sensor is not None else scenario_spec(self.scenario)
 
     def as_dict(self) -> dict:
         """The plan as the manifest records it (also how a resumed run checks it is the same run)."""
-        spec = scenario_spec(self.scenario)
+        spec = self.spec
         return {
             "format": FORMAT_NAME,
             "version": FORMAT_VERSION,
@@ -94,6 +110,7 @@ class GenerationPlan:
             "frame_period": FRAME_PERIOD,
             "roi": self.scenario.roi,
             "sensor": spec_to_dict(spec),
+            "sensor_from": "scenario" if self.sensor is None else "--sensor",
             "sequences": [{"index": s.index, "seed": s.seed, "frames": s.frames} for s in self.sequences],
             "software": software_versions(),
         }
@@ -110,9 +127,10 @@ def software_versions() -> dict[str, str]:
     return out
 
 
-def scenario_spec(scenario: Scenario) -> LidarSpec:
-    """The scenario's sensor: its preset, with the scenario's mounting where it gives one."""
-    spec = load_spec(scenario.sensor.preset)
+def scenario_spec(scenario: Scenario, sensor: str | Path | None = None) -> LidarSpec:
+    """The scenario's sensor: its preset (or ``sensor``, a preset name or spec file in its place),
+    with the scenario's mounting where it gives one."""
+    spec = load_spec(scenario.sensor.preset if sensor is None else sensor)
     mount = scenario.sensor.mount
     if mount.xyz is not None or mount.rpy is not None:
         xyz = mount.xyz if mount.xyz is not None else tuple(spec.mount[:3, 3])
@@ -148,11 +166,13 @@ def make_plan(
     frames_per_sequence: int | None = None,
     frames_per_shard: int = DEFAULT_FRAMES_PER_SHARD,
     ideal: bool = False,
+    sensor: str | Path | None = None,
 ) -> GenerationPlan:
     """Split a request into sequences: each as long as the scenario's duration (or ``frames_per_sequence``).
 
     Sequence seeds come from one ``numpy.random.SeedSequence(seed)``, so they never depend on
-    the number of workers.
+    the number of workers. ``sensor`` (a preset name or spec file) replaces the scenario's sensor;
+    the spec itself goes into the plan, so workers never need the file.
     """
     per_scenario = round(scenario.duration / FRAME_PERIOD)
     per_seq = frames_per_sequence or per_scenario
@@ -173,7 +193,8 @@ def make_plan(
         SequencePlan(i, int(child.generate_state(1)[0] % 2**31), min(per_seq, total - i * per_seq))
         for i, child in enumerate(children)
     )
-    return GenerationPlan(scenario, scenario_text, base, total, per_seq, frames_per_shard, sequences, ideal)
+    spec = None if sensor is None else scenario_spec(scenario, sensor)
+    return GenerationPlan(scenario, scenario_text, base, total, per_seq, frames_per_shard, sequences, ideal, spec)
 
 
 # -- one sequence, in a worker process ---------------------------------------------------------------------
@@ -199,7 +220,7 @@ class _SequenceRun:
         self.dir = out / seq.directory
         self.dir.mkdir(parents=True, exist_ok=True)
         self.scenario = replace(plan.scenario.with_seed(seq.seed), duration=seq.frames * FRAME_PERIOD)
-        self.spec = scenario_spec(plan.scenario)
+        self.spec = plan.spec
         sumo_dir = self.dir / "sumo"
         if (sumo_dir / "inputs.json").is_file():
             self.inputs = SumoInputs.read(sumo_dir)
@@ -351,16 +372,11 @@ def _worker(args) -> int:
     return index
 
 
-def generate(
-    out: Path,
-    plan: GenerationPlan,
-    workers: int = 1,
-    cache_dir: Path | None = None,
-    progress: Callable[[int], None] | None = None,
-) -> dict:
-    """Write (or finish) the dataset of ``plan`` in ``out``; returns the manifest.
+def prepare_output(out: Path, plan: GenerationPlan) -> dict | None:
+    """Make ``out`` ready for ``plan``'s sequences: the finished manifest if it is done already, else None.
 
-    ``progress(n)`` is called as frames get done (including ones found done on disk).
+    An empty or missing ``out`` gets ``plan.json`` and ``scenario.toml``; one that holds this same
+    run unfinished is resumed; one that holds anything else is refused (GenerationError).
     """
     out = Path(out)
     manifest_path = out / MANIFEST
@@ -376,8 +392,6 @@ def generate(
                 f"{out} holds a different dataset (differs in: {', '.join(diff)}): use another --out, or remove it"
             )
         if done.get("complete"):
-            if progress:
-                progress(plan.frames)
             return done
     out.mkdir(parents=True, exist_ok=True)
     _write_json(out / "plan.json", wanted)
@@ -385,7 +399,26 @@ def generate(
     if not scenario_file.is_file():
         with atomic_write(scenario_file) as f:
             f.write(plan.scenario_text.encode())
+    return None
+
+
+def generate(
+    out: Path,
+    plan: GenerationPlan,
+    workers: int = 1,
+    cache_dir: Path | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> dict:
+    """Write (or finish) the dataset of ``plan`` in ``out``; returns the manifest.
+
+    ``progress(n)`` is called as frames get done (including ones found done on disk).
+    """
+    out = Path(out)
     report = progress or (lambda n: None)
+    done = prepare_output(out, plan)
+    if done is not None:
+        report(plan.frames)
+        return done
     workers = max(1, min(workers, len(plan.sequences)))
     cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
     threads = max(1, cpus // workers)
@@ -405,13 +438,15 @@ def generate(
                     except Exception:  # queue.Empty from the manager's proxy
                         pass
                 pending.get()
-    return _finish(out, plan, wanted)
+    return finish_dataset(out, plan)
 
 
 _WRITTEN_KEYS = ("files", "complete", "frames_written")  # what the manifest adds to the plan
 
 
-def _finish(out: Path, plan: GenerationPlan, wanted: dict) -> dict:
+def finish_dataset(out: Path, plan: GenerationPlan) -> dict:
+    """Write the manifest once every sequence of ``plan`` is done in ``out``; returns it."""
+    wanted = plan.as_dict()
     files = {}
     frames = []
     for seq in plan.sequences:

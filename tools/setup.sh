@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Create .venv in the checkout and install the project with its test extras.
+# Create .venv in the checkout and install the project with its test extras and every optional
+# extra the tests exercise (distributed: Ray and fsspec; viewer: rerun).
 #
 #   bash tools/setup.sh            # CPU build of torch (no multi-GB CUDA download)
 #   TORCH=cuda bash tools/setup.sh # torch from PyPI as is (CUDA build on Linux x86_64)
@@ -19,4 +20,6 @@ if ! python -c "import torch" 2>/dev/null; then
     python -m pip install --quiet "torch==2.13.0" --index-url https://download.pytorch.org/whl/cpu --retries 0 --timeout 10
   fi
 fi
-python -m pip install --quiet -e ".[test]"
+python -m pip install --quiet -e ".[test,distributed,viewer]"
+# nuscenes-devkit 1.2.0 pins numpy<2 but runs on numpy 2; its other requirements are in the test extra.
+python -m pip install --quiet --no-deps "nuscenes-devkit==1.2.0"
