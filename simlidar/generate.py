@@ -28,11 +28,12 @@ from .dataset.format import (
     FORMAT_VERSION,
     MANIFEST,
     PAST_STEPS,
-    frame_member,
     sequence_dir,
     shard_name,
 )
 from .dataset.npzfile import NpzWriter
+from .dataset.points import decode_points, encode_points
+from .dataset.shardfile import ShardWriter
 from .io import atomic_write, sha256_file
 from .scenario import FRAME_PERIOD, FUTURE_HORIZON, Scenario
 from .sensor import Effects, LidarSpec, load_spec, mount_pose
@@ -119,7 +120,7 @@ class GenerationPlan:
 def software_versions() -> dict[str, str]:
     """Versions of what shapes the bytes (no host names or times: files stay reproducible)."""
     out = {"simlidar": __version__}
-    for dist in ("numpy", "embreex", "trimesh", "numba", "eclipse-sumo", "libsumo"):
+    for dist in ("numpy", "embreex", "trimesh", "numba", "blosc2", "eclipse-sumo", "libsumo"):
         try:
             out[dist] = metadata.version(dist)
         except metadata.PackageNotFoundError:
@@ -242,7 +243,7 @@ class _SequenceRun:
         """The arrays of frame ``k`` (SUMO step ``step``); the ego must be on the road then."""
         from .geometry import interpolate
         from .labels import frame_labels
-        from .lidar import ActorPoses
+        from .lidar import ActorPoses, sweep_motion
 
         spec = self.spec
         entry = self.window.get(step)
@@ -262,10 +263,10 @@ class _SequenceRun:
             start[seen] = interpolate(self.per_state[step - 1][2][rows[seen]], poses[seen], back)
         near = np.flatnonzero(np.linalg.norm(state.center[:, :2] - ego.center[:2], axis=1) <= spec.max_range + 20.0)
         actors = ActorPoses(index[near], entry.tracks[near], start[near], poses[near])
-        s1 = spec.sensor_pose(ego.pose)
+        s0, s1 = spec.sensor_pose(ego_start), spec.sensor_pose(ego.pose)
         rng = np.random.default_rng([self.seq.seed, k])
         effects = Effects.ideal() if self.plan.ideal else Effects()
-        sweep = self.lidar.sweep(spec.sensor_pose(ego_start), s1, state.time, actors, effects=effects, rng=rng)
+        sweep = self.lidar.sweep(s0, s1, state.time, actors, effects=effects, rng=rng)
         labels = frame_labels(self.window, step, s1, self.scenario.roi, sizes, sweep.instance)
         arrays = {
             "timestamp": np.float64(state.time),
@@ -277,6 +278,7 @@ class _SequenceRun:
             "label": sweep.label,
             "instance": sweep.instance,
             "velocity": sweep.velocity,
+            "sensor_motion": sweep_motion(s0, s1),
         }
         arrays.update(labels.arrays())
         return arrays
@@ -311,8 +313,8 @@ class _SequenceRun:
                     if shard not in todo:
                         continue  # on disk already
                     if writer is None:
-                        writer = _ShardWriter(self.dir / shard_name(shard))
-                    writer.add(slot, self.frame(step - ahead, k))
+                        writer = _ShardWriter(self.dir / shard_name(shard), self.spec)
+                    writer.add(self.frame(step - ahead, k))
                     report(1)
                     if slot == shards[shard][1] - shards[shard][0] - 1:
                         writer.commit()
@@ -341,18 +343,34 @@ def run_sequence(
 
 
 class _ShardWriter:
-    """A shard being written: a temporary file renamed into place by :meth:`commit`."""
+    """A v2 shard being written: a temporary file renamed into place by :meth:`commit`.
 
-    def __init__(self, path: Path):
+    Frames come as the reader gives them (``FRAME_ARRAYS`` and the sweep's motion); they are stored
+    as ``STORED_ARRAYS[2]``: ``valid`` dropped (it is range > 0), ``xyz`` as points codes, checked to
+    decode to the same bits before they are written.
+    """
+
+    def __init__(self, path: Path, spec: LidarSpec):
+        from .sweep import beam_directions, firing_fractions
+
+        self._path = path
+        self._dirs, self._u = beam_directions(spec), firing_fractions(spec) - 1.0
         self._ctx = atomic_write(path)
-        self._npz = NpzWriter(self._ctx.__enter__())
+        self._shard = ShardWriter(self._ctx.__enter__())
 
-    def add(self, slot: int, arrays: dict[str, np.ndarray]) -> None:
-        for name, value in arrays.items():
-            self._npz.add(frame_member(slot, name), value)
+    def add(self, arrays: dict[str, np.ndarray]) -> None:
+        stored = dict(arrays)
+        xyz, valid, rng, motion = stored.pop("xyz"), stored.pop("valid"), stored["range"], stored["sensor_motion"]
+        if not np.array_equal(valid, rng > 0):
+            raise AssertionError(f"{self._path}: valid is not range > 0; v2 cannot store this sweep")
+        stored["points"] = encode_points(xyz, rng, self._dirs, self._u, motion)
+        if not np.array_equal(decode_points(stored["points"], rng, self._dirs, self._u, motion).view(np.uint32),
+                              np.ascontiguousarray(xyz, np.float32).view(np.uint32)):  # fmt: skip
+            raise AssertionError(f"{self._path}: the points do not decode to themselves")
+        self._shard.add_frame(stored)
 
     def commit(self) -> None:
-        self._npz.close()
+        self._shard.close()
         self._ctx.__exit__(None, None, None)
 
     def abort(self) -> None:
@@ -385,6 +403,12 @@ def prepare_output(out: Path, plan: GenerationPlan) -> dict | None:
         done = _read_json(manifest_path) if manifest_path.is_file() else _read_json(out / "plan.json")
         if done is None:
             raise GenerationError(f"{out} is not empty and holds no simlidar dataset: choose another --out")
+        if done.get("format") == FORMAT_NAME and done.get("version") != FORMAT_VERSION:
+            raise GenerationError(
+                f"{out} holds a format-v{done.get('version')} dataset of an earlier simlidar: it reads as it is "
+                f"(simlidar.dataset.open), but this release writes v{FORMAT_VERSION} and cannot resume or extend it; "
+                "use another --out"
+            )
         mine = {k: v for k, v in done.items() if k not in _WRITTEN_KEYS}
         if mine != wanted:
             diff = sorted(k for k in set(mine) | set(wanted) if mine.get(k) != wanted.get(k))

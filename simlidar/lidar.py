@@ -34,7 +34,7 @@ from .mesh import LabelledMesh
 from .raycast import RayCaster, _pool
 from .sensor.effects import NEAR_FIELD_RANGE, Effects, detection_threshold
 from .sensor.spec import LidarSpec
-from .sweep import Sweep, firing_fractions
+from .sweep import Sweep, beam_directions, firing_fractions
 
 __all__ = ["ActorPoses", "SpinningLidar", "Sweep", "firing_fractions"]
 
@@ -79,11 +79,14 @@ class ActorPoses:
         return cls(np.zeros(0, np.int64), np.zeros(0, np.int32), np.zeros((0, 4, 4)), np.zeros((0, 4, 4)))
 
 
-def _beam_directions(spec: LidarSpec) -> np.ndarray:
-    el = spec.elevation[:, None]
-    az = spec.azimuth[None, :]
-    d = np.stack(np.broadcast_arrays(np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)), axis=-1)
-    return d.reshape(-1, 3)
+def sweep_motion(sensor_start: np.ndarray, sensor_end: np.ndarray) -> np.ndarray:
+    """(6,) the sensor's motion over a sweep in its end frame: the shift from start to end position
+    (m) and the rotation vector w of R0^T R1 (rad), so that at u in [-1, 0] rotations it is at
+    R1 Exp(u w), t1 + u R1 shift (world)."""
+    r1 = sensor_end[:3, :3]
+    return np.concatenate(
+        [r1.T @ (sensor_end[:3, 3] - sensor_start[:3, 3]), -rotation_log(r1.T @ sensor_start[:3, :3])]
+    )
 
 
 def _check_pose(name: str, pose: np.ndarray) -> np.ndarray:
@@ -117,7 +120,7 @@ class SpinningLidar:
         self.static = RayCaster(static, threads=threads)
         self.threads = self.static.threads
         n = spec.rows * spec.columns
-        self._dirs = np.ascontiguousarray(_beam_directions(spec), dtype=np.float32)  # (N, 3) sensor frame
+        self._dirs = beam_directions(spec).reshape(-1, 3)  # (N, 3) sensor frame
         frac = firing_fractions(spec).reshape(-1)
         self._u = np.ascontiguousarray(frac - 1.0)  # (N,) firing time relative to the end, in rotations
         self._time_offset = ((frac - 1.0) * spec.period).reshape(spec.shape)  # seconds relative to the end
@@ -165,11 +168,12 @@ class SpinningLidar:
     def _track(self, s0: np.ndarray, s1: np.ndarray) -> _Track:
         """The sensor's motion over the sweep: R(u) = R1 Exp(u w), t(u) = t1 + u (t1 - t0), u in [-1, 0]."""
         r1 = s1[:3, :3]
-        w_s = -rotation_log(r1.T @ s0[:3, :3])  # = log(R0^T R1)
+        motion = sweep_motion(s0, s1)
+        w_s = motion[3:]
         angle = float(np.linalg.norm(w_s))
         return _Track(
             w_s=w_s,
-            shift=r1.T @ (s1[:3, 3] - s0[:3, 3]),
+            shift=motion[:3],
             angle=angle,
             axis=w_s / angle if angle > 0 else np.array([0.0, 0.0, 1.0]),
             r1=r1.copy(),

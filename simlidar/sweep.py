@@ -9,7 +9,7 @@ import numpy as np
 
 from .sensor.spec import LidarSpec
 
-__all__ = ["Sweep", "firing_fractions"]
+__all__ = ["Sweep", "beam_directions", "firing_fractions"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -68,3 +68,11 @@ def firing_fractions(spec: LidarSpec) -> np.ndarray:
     """
     w = (np.arange(spec.columns) + 0.5) / spec.columns
     return np.mod(w[None, :] + spec.azimuth_offset[:, None] / (2.0 * np.pi), 1.0)
+
+
+def beam_directions(spec: LidarSpec) -> np.ndarray:
+    """(H, W, 3) float32: each pixel's unit beam direction in the sensor frame (row elevation, column azimuth)."""
+    el = spec.elevation[:, None]
+    az = spec.azimuth[None, :]
+    d = np.stack(np.broadcast_arrays(np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)), axis=-1)
+    return np.ascontiguousarray(d, dtype=np.float32)

@@ -1,12 +1,15 @@
-"""The dataset format, version 1: one place that names every file and array (docs/dataset-format.md).
+"""The dataset format: one place that names every file and array (docs/dataset-format.md).
 
     DIR/manifest.json                     what the dataset is, and every file's sha256
     DIR/scenario.toml                     the scenario file as given
     DIR/seq-0000/sumo/...                 the exact SUMO inputs of sequence 0 (sumo -c replays them)
     DIR/seq-0000/map.npz                  its HD-map layers (simlidar.world.MapLayers arrays)
     DIR/seq-0000/events.json              its traffic event log (departures, teleports, ...)
-    DIR/seq-0000/shard-0000.npz           frames 0..F-1 of sequence 0, member "00003/range" etc.
+    DIR/seq-0000/shard-0000.blosc         v2: frames 0..F-1 of sequence 0 (simlidar.dataset.shardfile)
+    DIR/seq-0000/shard-0000.npz           v1: the same as a zip of .npy members "00003/range" etc.
 
+``FRAME_ARRAYS`` are what a reader gives for every frame, whatever the version; ``STORED_ARRAYS``
+what each version's shards hold (v2 derives ``valid`` and ``xyz``, see simlidar.dataset.points).
 Shapes use H x W (the sensor's rows x columns) and N (the frame's labelled actors).
 """
 
@@ -17,12 +20,15 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = [
+    "DERIVED_FROM",
     "FORMAT_NAME",
     "FORMAT_VERSION",
     "FRAME_ARRAYS",
     "FUTURE_STEPS",
     "MANIFEST",
     "PAST_STEPS",
+    "READABLE_VERSIONS",
+    "STORED_ARRAYS",
     "ArraySpec",
     "frame_member",
     "sequence_dir",
@@ -30,7 +36,8 @@ __all__ = [
 ]
 
 FORMAT_NAME = "simlidar-dataset"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2  # what `simlidar generate` writes
+READABLE_VERSIONS = (1, 2)
 MANIFEST = "manifest.json"
 FUTURE_STEPS = 30  # 3 s at 10 Hz
 PAST_STEPS = 5  # 0.5 s at 10 Hz
@@ -86,12 +93,24 @@ FRAME_ARRAYS: tuple[ArraySpec, ...] = (
 )
 
 
+STORED_ARRAYS: dict[int, tuple[ArraySpec, ...]] = {
+    1: FRAME_ARRAYS,
+    2: (
+        *(spec for spec in FRAME_ARRAYS if spec.name not in ("xyz", "valid")),
+        ArraySpec("points", "<u4", ("H", "W", 3), "xyz as zig-zagged float32 differences from its prediction"),
+        ArraySpec("sensor_motion", "<f8", (6,), "sensor shift (m) and rotation vector (rad) over the sweep, end frame"),
+    ),
+}
+# v2 stores no `valid` (it is range > 0) and the points as codes that need the range and the motion.
+DERIVED_FROM: dict[str, tuple[str, ...]] = {"valid": ("range",), "xyz": ("range", "points", "sensor_motion")}
+
+
 def sequence_dir(index: int) -> str:
     return f"seq-{index:04d}"
 
 
-def shard_name(index: int) -> str:
-    return f"shard-{index:04d}.npz"
+def shard_name(index: int, version: int = FORMAT_VERSION) -> str:
+    return f"shard-{index:04d}.npz" if version == 1 else f"shard-{index:04d}.blosc"
 
 
 def frame_member(frame: int, array: str) -> str:

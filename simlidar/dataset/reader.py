@@ -15,9 +15,20 @@ from pathlib import Path
 import numpy as np
 
 from ..sensor import LidarSpec
-from ..sweep import Sweep, firing_fractions
-from .format import FORMAT_NAME, FORMAT_VERSION, FRAME_ARRAYS, MANIFEST, frame_member, sequence_dir, shard_name
+from ..sweep import Sweep, beam_directions, firing_fractions
+from .format import (
+    DERIVED_FROM,
+    FORMAT_NAME,
+    FRAME_ARRAYS,
+    MANIFEST,
+    READABLE_VERSIONS,
+    frame_member,
+    sequence_dir,
+    shard_name,
+)
 from .npzfile import NpzReader
+from .points import decode_points
+from .shardfile import ShardReader
 
 __all__ = ["LABEL_ARRAYS", "Dataset", "DatasetError", "Frame", "FrameLabels", "open_dataset"]
 
@@ -117,10 +128,10 @@ class Dataset(Sequence[Frame]):
             raise DatasetError(f"{manifest_path}: unreadable: {exc}") from None
         if self.manifest.get("format") != FORMAT_NAME:
             raise DatasetError(f"{manifest_path}: not a {FORMAT_NAME} manifest")
-        if self.manifest.get("version") != FORMAT_VERSION:
-            raise DatasetError(
-                f"{manifest_path}: format version {self.manifest.get('version')}, this reader reads {FORMAT_VERSION}"
-            )
+        self.version = self.manifest.get("version")
+        if self.version not in READABLE_VERSIONS:
+            known = " and ".join(f"v{v}" for v in READABLE_VERSIONS)
+            raise DatasetError(f"{manifest_path}: format version {self.version!r}; this simlidar reads {known}")
         self.sensor = LidarSpec(**self.manifest["sensor"])
         per_shard = int(self.manifest["frames_per_shard"])
         self._locations: list[_Location] = []
@@ -154,7 +165,7 @@ class Dataset(Sequence[Frame]):
         """(len,) float64 every frame's timestamp, reading nothing else (cheap even for many frames)."""
         out = np.empty(len(self))
         for i, loc in enumerate(self._locations):
-            out[i] = float(self._shard(loc.sequence, loc.shard)[frame_member(loc.slot, "timestamp")])
+            out[i] = float(self._read(loc, ("timestamp",))["timestamp"])
         return out
 
     def _shard(self, sequence: int, shard: int):
@@ -171,10 +182,13 @@ class Dataset(Sequence[Frame]):
 
     # -- frames ------------------------------------------------------------------------------------------------
 
+    def _shard_path(self, sequence: int, shard: int) -> Path:
+        return self.path / sequence_dir(sequence) / shard_name(shard, self.version)
+
     def _open_shard(self, sequence: int, shard: int):
-        path = self.path / sequence_dir(sequence) / shard_name(shard)
+        path = self._shard_path(sequence, shard)
         try:
-            return NpzReader(path)
+            return NpzReader(path) if self.version == 1 else ShardReader(path)
         except FileNotFoundError:
             raise DatasetError(f"{path}: missing") from None
         except Exception as exc:  # a damaged zip raises several kinds
@@ -212,15 +226,30 @@ class Dataset(Sequence[Frame]):
             raise IndexError(f"frame index {index} out of range for a dataset of {n} frames")
         return self._locations[int(index) % n]
 
+    @cached_property
+    def _beams(self) -> tuple[np.ndarray, np.ndarray]:
+        """The beam directions (H, W, 3) and firing times in rotations (H, W) that v2's points codes need."""
+        return beam_directions(self.sensor), firing_fractions(self.sensor) - 1.0
+
     def _read(self, loc: _Location, names) -> dict[str, np.ndarray]:
         data = self._shard(loc.sequence, loc.shard)
-        where = self.path / sequence_dir(loc.sequence) / shard_name(loc.shard)
         try:
-            return {name: data[frame_member(loc.slot, name)] for name in names}
+            if self.version == 1:
+                return {name: data[frame_member(loc.slot, name)] for name in names}
+            stored = {n for name in names for n in DERIVED_FROM.get(name, (name,))}
+            a = data.read(loc.slot, sorted(stored))
+            if "xyz" in names:
+                dirs, u = self._beams
+                a["xyz"] = decode_points(a["points"], a["range"], dirs, u, a["sensor_motion"])
+            if "valid" in names:
+                a["valid"] = a["range"] > 0
+            return {name: a[name] for name in names}
         except KeyError as exc:
-            raise DatasetError(f"{where}: missing {exc}") from None
-        except Exception as exc:  # zlib, CRC or header errors of a damaged member
-            raise DatasetError(f"{where}: damaged ({exc}); run `simlidar validate`") from None
+            raise DatasetError(f"{self._shard_path(loc.sequence, loc.shard)}: missing {exc}") from None
+        except Exception as exc:  # zlib, CRC, Blosc2 or header errors of a damaged member
+            raise DatasetError(
+                f"{self._shard_path(loc.sequence, loc.shard)}: damaged ({exc}); run `simlidar validate`"
+            ) from None
 
     def read(self, index: int, names) -> dict[str, np.ndarray]:
         """Some arrays of one frame by their format names (``FRAME_ARRAYS``), decompressing only those."""

@@ -9,8 +9,11 @@ from pathlib import Path
 import numpy as np
 
 from ..io import sha256_file
-from .format import FRAME_ARRAYS, frame_member, sequence_dir, shard_name
+from ..sweep import beam_directions, firing_fractions
+from .format import DERIVED_FROM, FRAME_ARRAYS, STORED_ARRAYS, frame_member, sequence_dir, shard_name
+from .points import decode_points
 from .reader import Dataset, DatasetError
+from .shardfile import ShardError, ShardReader
 
 __all__ = ["Problem", "validate"]
 
@@ -32,20 +35,20 @@ def validate(path: str | Path) -> Iterator[Problem]:
         elif sha256_file(file) != digest:
             damaged.add(rel)
             yield Problem(f"{file}: checksum mismatch (damaged or changed since it was written)")
-    h, w = dataset.sensor.shape
     per_shard = int(dataset.manifest["frames_per_shard"])
     for seq, frames in zip(dataset.manifest["sequences"], dataset.manifest["frames_written"], strict=True):
         seq_dir = sequence_dir(seq["index"])
         previous = None
         for shard in range((frames + per_shard - 1) // per_shard):
-            rel = f"{seq_dir}/{shard_name(shard)}"
+            rel = f"{seq_dir}/{shard_name(shard, dataset.version)}"
             if rel not in dataset.files():
                 yield Problem(f"{root / rel}: not listed in the manifest")
                 continue
             if rel in damaged:
                 continue
             count = min(per_shard, frames - shard * per_shard)
-            for problem, stamp in _check_shard(root / rel, count, h, w, previous):
+            check = _check_shard if dataset.version == 1 else _check_shard_v2
+            for problem, stamp in check(root / rel, count, dataset, previous):
                 if problem:
                     yield Problem(problem)
                 previous = stamp
@@ -56,8 +59,9 @@ def validate(path: str | Path) -> Iterator[Problem]:
                 yield Problem(str(exc))
 
 
-def _check_shard(path: Path, count: int, h: int, w: int, previous: float | None):
-    """(problem or None, timestamp) per frame of one shard."""
+def _check_shard(path: Path, count: int, dataset: Dataset, previous: float | None):
+    """(problem or None, timestamp) per frame of one v1 shard."""
+    h, w = dataset.sensor.shape
     try:
         data = np.load(path, allow_pickle=False)
         names = set(data.files)
@@ -85,6 +89,60 @@ def _check_shard(path: Path, count: int, h: int, w: int, previous: float | None)
                 continue
             yield _frame_consistency(path, i, arrays, previous), float(arrays["timestamp"])
             previous = float(arrays["timestamp"])
+
+
+def _check_shard_v2(path: Path, count: int, dataset: Dataset, previous: float | None):
+    """(problem or None, timestamp) per frame of one v2 shard."""
+    h, w = dataset.sensor.shape
+    specs = STORED_ARRAYS[2]
+    try:
+        shard = ShardReader(path)
+    except (OSError, ShardError) as exc:
+        yield f"{path}: unreadable ({exc})", previous
+        return
+    dirs, u = beam_directions(dataset.sensor), firing_fractions(dataset.sensor) - 1.0
+    with shard:
+        if len(shard) != count:
+            yield f"{path}: {len(shard)} frames, expected {count}", previous
+        for i in range(min(count, len(shard))):
+            names = set(shard.names(i))
+            missing = [spec.name for spec in specs if spec.name not in names]
+            extra = sorted(names - {spec.name for spec in specs})
+            if missing or extra:
+                what = (["lacks " + ", ".join(missing)] if missing else []) + (
+                    ["has " + ", ".join(extra)] if extra else []
+                )
+                yield f"{path}: frame {i} {'; '.join(what)}", previous
+                continue
+            try:
+                stored = shard.read(i, [spec.name for spec in specs])
+            except Exception as exc:  # a damaged chunk: Blosc2 or size errors
+                yield f"{path}: frame {i} is damaged ({exc})", previous
+                continue
+            n = len(stored["boxes"]) if stored["boxes"].ndim == 2 else -1
+            bad = [f"{spec.name}: {why}" for spec in specs if (why := spec.check(stored[spec.name], h, w, n))]
+            if bad:
+                yield f"{path}: frame {i}: {'; '.join(bad)}", previous
+                continue
+            arrays = {k: v for k, v in stored.items() if k not in DERIVED_FROM["xyz"] or k == "range"}
+            arrays["valid"] = stored["range"] > 0
+            arrays["xyz"] = decode_points(stored["points"], stored["range"], dirs, u, stored["sensor_motion"])
+            problem = _frame_consistency(path, i, arrays, previous) or _points_consistency(
+                path, i, arrays, u, stored["sensor_motion"]
+            )
+            yield problem, float(arrays["timestamp"])
+            previous = float(arrays["timestamp"])
+
+
+def _points_consistency(path: Path, i: int, a: dict[str, np.ndarray], u: np.ndarray, motion: np.ndarray) -> str | None:
+    """Each decoded point lies at its range from where the sensor fired it (to float32 rounding)."""
+    valid = a["valid"]
+    fired_from = u[valid][:, None] * motion[:3]
+    reach = np.linalg.norm(a["xyz"][valid].astype(np.float64) - fired_from, axis=1)
+    tolerance = 1e-5 * np.maximum(a["range"][valid], 1.0) + 1e-5
+    if np.any(np.abs(reach - a["range"][valid]) > tolerance):
+        return f"{path}: frame {i}: points do not lie at their ranges (damaged points codes)"
+    return None
 
 
 def _frame_consistency(path: Path, i: int, a: dict[str, np.ndarray], previous: float | None) -> str | None:

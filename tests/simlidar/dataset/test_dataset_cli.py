@@ -28,7 +28,7 @@ def test_validate_ok_and_damaged(sensor_dataset, tmp_path, capsys):
 
     broken = tmp_path / "broken"
     shutil.copytree(sensor_dataset, broken)
-    shard = broken / "seq-0001" / "shard-0001.npz"
+    shard = broken / "seq-0001" / "shard-0001.blosc"
     shard.write_bytes(shard.read_bytes()[:-100])
     assert run(["validate", broken]) == 2
     err = capsys.readouterr().err

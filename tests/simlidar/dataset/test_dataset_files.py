@@ -32,7 +32,7 @@ def test_another_seed_gives_other_data(tmp_path, make_dataset, sensor_dataset):
     make_dataset(other, seed=99)
     mine, theirs = digest(sensor_dataset), digest(other)
     assert mine.keys() == theirs.keys()
-    assert mine["seq-0000/shard-0000.npz"] != theirs["seq-0000/shard-0000.npz"]
+    assert mine["seq-0000/shard-0000.blosc"] != theirs["seq-0000/shard-0000.blosc"]
 
 
 def test_killed_run_resumes_to_the_same_bytes(tmp_path, tiny_scenario, world_cache, sensor_dataset):
@@ -42,7 +42,7 @@ def test_killed_run_resumes_to_the_same_bytes(tmp_path, tiny_scenario, world_cac
         "--frames-per-sequence", "15", "--frames-per-shard", "10", "--cache", str(world_cache), "--quiet",
     ]  # fmt: skip
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    first = out / "seq-0000" / "shard-0000.npz"
+    first = out / "seq-0000" / "shard-0000.blosc"
     deadline = time.monotonic() + 120
     while not first.exists() and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.02)
@@ -70,10 +70,10 @@ def test_validate_passes_a_sound_dataset(sensor_dataset):
 def test_validate_catches_a_truncated_and_a_flipped_byte_file(tmp_path, sensor_dataset):
     broken = tmp_path / "broken"
     shutil.copytree(sensor_dataset, broken)
-    shard = broken / "seq-0000" / "shard-0001.npz"
+    shard = broken / "seq-0000" / "shard-0001.blosc"
     data = shard.read_bytes()
     shard.write_bytes(data[: len(data) // 2])
-    other = broken / "seq-0001" / "shard-0000.npz"
+    other = broken / "seq-0001" / "shard-0000.blosc"
     flipped = bytearray(other.read_bytes())
     flipped[len(flipped) // 3] ^= 0x01
     other.write_bytes(bytes(flipped))
@@ -87,26 +87,36 @@ def test_validate_catches_a_wrong_array_even_with_a_fresh_checksum(tmp_path, sen
     """An array of the wrong dtype is named even when the checksum was updated to match."""
     import json
 
-    from simlidar.dataset.npzfile import NpzWriter
+    from simlidar.dataset.shardfile import ShardReader, ShardWriter
 
     broken = tmp_path / "wrong"
     shutil.copytree(sensor_dataset, broken)
-    shard = broken / "seq-0000" / "shard-0000.npz"
-    with np.load(shard, allow_pickle=False) as data:
-        arrays = {k: data[k] for k in data.files}
-    arrays["00002/range"] = arrays["00002/range"].astype(np.float64)
-    with shard.open("wb") as f, NpzWriter(f) as npz:
-        for k, v in arrays.items():
-            npz.add(k, v)
+    shard = broken / "seq-0000" / "shard-0000.blosc"
+    with ShardReader(shard) as reader:
+        frames = [reader.read(i, reader.names(i)) for i in range(len(reader))]
+    frames[2]["range"] = frames[2]["range"].astype(np.float64)
+    with shard.open("wb") as f:
+        writer = ShardWriter(f)
+        for arrays in frames:
+            writer.add_frame(arrays)
+        writer.close()
     manifest = json.loads((broken / "manifest.json").read_text())
-    manifest["files"]["seq-0000/shard-0000.npz"] = hashlib.sha256(shard.read_bytes()).hexdigest()
+    manifest["files"]["seq-0000/shard-0000.blosc"] = hashlib.sha256(shard.read_bytes()).hexdigest()
     (broken / "manifest.json").write_text(json.dumps(manifest))
     problems = list(dataset.validate(broken))
     assert any("frame 2" in p and "range" in p and "float64" in p for p in problems), problems
 
 
 def test_files_need_no_pickle(sensor_dataset):
+    import json
+
     for path in sensor_dataset.rglob("*.npz"):
         with np.load(path, allow_pickle=False) as data:
             for key in data.files[:40]:
                 assert data[key].dtype != object
+    for path in sensor_dataset.rglob("*.blosc"):
+        data = path.read_bytes()
+        (length,) = np.frombuffer(data[-16:-8], "<u8")
+        index = json.loads(data[-16 - int(length) : -16])
+        dtypes = {dtype for frame in index["frames"] for _, _, dtype, _ in frame.values()}
+        assert all(np.dtype(d) != object for d in dtypes), dtypes

@@ -1,0 +1,135 @@
+"""Format v2: the shard container, the points codes, and reading v1 datasets alike."""
+
+import io
+import shutil
+
+import numpy as np
+import pytest
+from v1_dataset import write_v1
+
+import simlidar.dataset as dataset
+from simlidar.dataset.format import FRAME_ARRAYS
+from simlidar.dataset.points import decode_points, encode_points
+from simlidar.dataset.shardfile import ShardError, ShardReader, ShardWriter
+from simlidar.sensor import load_spec
+from simlidar.sweep import beam_directions, firing_fractions
+
+NAMES = [spec.name for spec in FRAME_ARRAYS]
+
+
+def _shard(tmp_path, frames):
+    path = tmp_path / "s.blosc"
+    buf = io.BytesIO()
+    writer = ShardWriter(buf)
+    for arrays in frames:
+        writer.add_frame(arrays)
+    writer.close()
+    path.write_bytes(buf.getvalue())
+    return path
+
+
+def test_shard_round_trip_keeps_every_dtype_and_shape(tmp_path):
+    rng = np.random.default_rng(0)
+    frames = [
+        {
+            "t": np.float64(0.1 * k),
+            "img": rng.normal(size=(4, 5)).astype(np.float32),
+            "mask": rng.random((4, 5)) > 0.5,
+            "empty": np.zeros((0, 7)),
+            "names": np.array(["car", "pedestrian"][: k + 1]),
+            "ids": np.arange(3, dtype=np.int32) + k,
+        }
+        for k in range(2)
+    ]
+    with ShardReader(_shard(tmp_path, frames)) as reader:
+        assert len(reader) == 2
+        for k, want in enumerate(frames):
+            got = reader.read(k, sorted(want))
+            for name, value in want.items():
+                value = np.asarray(value)
+                assert got[name].dtype == value.dtype and got[name].shape == value.shape, name
+                assert got[name].tobytes() == value.tobytes(), name
+            got["img"][0, 0] = 1.0  # arrays come back writable
+        with pytest.raises(KeyError):
+            reader.read(0, ["nope"])
+
+
+def test_same_arrays_give_the_same_bytes(tmp_path):
+    frames = [{"a": np.arange(1000, dtype=np.float32), "b": np.array(["x"])}]
+    a = _shard(tmp_path, frames).read_bytes()
+    assert _shard(tmp_path, frames).read_bytes() == a
+
+
+def test_a_cut_short_or_foreign_file_is_a_clear_error(tmp_path):
+    path = _shard(tmp_path, [{"a": np.arange(100.0)}])
+    path.write_bytes(path.read_bytes()[:-5])
+    with pytest.raises(ShardError, match="cut short"):
+        ShardReader(path)
+    path.write_bytes(b"PK\x03\x04 not a shard at all, a zip")
+    with pytest.raises(ShardError, match="not a simlidar v2 shard"):
+        ShardReader(path)
+
+
+@pytest.mark.parametrize("motion", [np.zeros(6), np.array([1.4, -0.2, 0.01, 0.002, -0.001, 0.05])])
+def test_points_codes_decode_to_the_same_bits(motion):
+    spec = load_spec("hdl32e")
+    dirs, u = beam_directions(spec), firing_fractions(spec) - 1.0
+    rng = np.random.default_rng(1)
+    r = rng.uniform(1.0, 120.0, spec.shape).astype(np.float32)
+    r[rng.random(spec.shape) < 0.2] = 0.0
+    # points as the engine would make them, off the first-order prediction by float64 rounding and the
+    # second-order rotation; and a few far off, so that every code width is exercised
+    xyz = (u[..., None] * motion[:3] + r[..., None] * dirs).astype(np.float32)
+    xyz[r == 0] = 0.0
+    xyz[5, 7] = [-3.0e-30, 1e9, np.float32(np.pi)]
+    codes = encode_points(xyz, r, dirs, u, motion)
+    assert codes.dtype == np.uint32 and codes.shape == xyz.shape
+    assert np.array_equal(decode_points(codes, r, dirs, u, motion).view(np.uint32), xyz.view(np.uint32))
+    assert np.all(codes[r == 0] == 0)
+
+
+def test_a_v1_dataset_reads_as_v2_does_and_validates(tmp_path, sensor_dataset):
+    old = write_v1(sensor_dataset, tmp_path / "v1")
+    v1, v2 = dataset.open(old), dataset.open(sensor_dataset)
+    assert (v1.version, v2.version) == (1, 2) and len(v1) == len(v2)
+    for i in (0, 14, len(v2) - 1):
+        a, b = v1.read(i, NAMES), v2.read(i, NAMES)
+        for name in NAMES:
+            assert a[name].dtype == b[name].dtype and a[name].tobytes() == b[name].tobytes(), (i, name)
+        assert np.array_equal(v1[i].sweep.xyz, v2[i].sweep.xyz)
+    assert list(dataset.validate(old)) == []
+    assert sum(p.stat().st_size for p in old.rglob("*.npz")) > 2.5 * sum(
+        p.stat().st_size for p in sensor_dataset.rglob("*.blosc")
+    )
+
+
+def test_generate_refuses_to_resume_a_v1_dataset(tmp_path, sensor_dataset, make_dataset):
+    from simlidar.generate import GenerationError
+
+    old = write_v1(sensor_dataset, tmp_path / "v1")
+    (old / "manifest.json").rename(old / "plan.json")  # an unfinished v1 run
+    with pytest.raises(GenerationError, match="format-v1 dataset"):
+        make_dataset(old)
+
+
+def test_a_damaged_points_chunk_is_named(tmp_path, sensor_dataset):
+    import hashlib
+    import json
+
+    broken = tmp_path / "broken"
+    shutil.copytree(sensor_dataset, broken)
+    shard = broken / "seq-0001" / "shard-0000.blosc"
+    with ShardReader(shard) as reader:
+        frames = [reader.read(i, reader.names(i)) for i in range(len(reader))]
+    frames[3]["points"][10:12] ^= np.uint32(1 << 30)  # a points code changed, the file still whole
+    shard.write_bytes(b"")
+    with shard.open("wb") as f:
+        writer = ShardWriter(f)
+        for arrays in frames:
+            writer.add_frame(arrays)
+        writer.close()
+    manifest = json.loads((broken / "manifest.json").read_text())
+    manifest["files"]["seq-0001/shard-0000.blosc"] = hashlib.sha256(shard.read_bytes()).hexdigest()
+    (broken / "manifest.json").write_text(json.dumps(manifest))
+    problems = list(dataset.validate(broken))
+    assert any("frame 3" in p and "points" in p for p in problems), problems

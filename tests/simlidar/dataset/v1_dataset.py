@@ -1,0 +1,34 @@
+"""A format-v1 copy of a dataset, as simlidar 0.1's generate wrote it: a zip of .npy members per shard."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import simlidar.dataset as dataset
+from simlidar.dataset.format import FRAME_ARRAYS, frame_member, shard_name
+from simlidar.dataset.npzfile import NpzWriter
+from simlidar.io import sha256_file
+
+
+def write_v1(src: Path, out: Path) -> Path:
+    ds = dataset.open(src)
+    shutil.copytree(src, out, ignore=shutil.ignore_patterns("*.blosc"))
+    manifest = json.loads((out / "manifest.json").read_text())
+    per_shard = manifest["frames_per_shard"]
+    files = {k: v for k, v in manifest["files"].items() if not k.endswith(".blosc")}
+    names = [spec.name for spec in FRAME_ARRAYS]
+    for s in range(ds.num_sequences):
+        frames = ds.sequence_frames(s)
+        for shard, a in enumerate(range(frames.start, frames.stop, per_shard)):
+            rel = f"seq-{s:04d}/{shard_name(shard, 1)}"
+            with (out / rel).open("wb") as f, NpzWriter(f) as npz:
+                for slot, i in enumerate(range(a, min(a + per_shard, frames.stop))):
+                    for name, value in ds.read(i, names).items():
+                        npz.add(frame_member(slot, name), value)
+            files[rel] = sha256_file(out / rel)
+    manifest["version"] = 1
+    manifest["files"] = dict(sorted(files.items()))
+    (out / "manifest.json").write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
+    return out
