@@ -25,7 +25,6 @@ from .people import (
     build_pedestrian,
     gait_cycle_length,
     pedestrian_variant_count,
-    walking_phase,
 )
 from .primitives import assemble
 from .trucks import build_truck, truck_variant_count
@@ -43,9 +42,11 @@ __all__ = [
     "Asset",
     "AssetLibrary",
     "KindSpec",
+    "PhaseCycle",
     "make_asset",
     "num_phases",
     "num_variants",
+    "phase_cycle",
     "phase_for_distance",
     "pick_variant",
 ]
@@ -178,6 +179,35 @@ def pick_variant(actor_id: str, kind: str, salt: str = "") -> int:
     return stable_index(actor_id, num_variants(kind), salt)
 
 
+@dataclass(frozen=True)
+class PhaseCycle:
+    """How a kind's poses follow the distance d travelled: ``first + floor(d / metres * count) % count``,
+    or pose 0 while standing still if ``stands``. ``count`` 0: the kind has no poses (always 0)."""
+
+    metres: float
+    count: int
+    first: int
+    stands: bool
+
+    def phases(self, distance: np.ndarray, moving: np.ndarray) -> np.ndarray:
+        """(N,) int64 poses for distances (N,) and moving flags (N,), as :func:`phase_for_distance` gives."""
+        if not self.count:
+            return np.zeros(np.shape(distance), np.int64)
+        phase = self.first + np.floor(np.asarray(distance) / self.metres * self.count).astype(np.int64) % self.count
+        return np.where(moving, phase, 0) if self.stands else phase
+
+
+def phase_cycle(kind: str, size: tuple[float, float, float]) -> PhaseCycle:
+    """The pose cycle of an actor of this kind and box (see :func:`phase_for_distance`)."""
+    spec = _spec(kind)
+    if not spec.phases:
+        return PhaseCycle(1.0, 0, 0, False)
+    length, _, height = _check_size(kind, *size)
+    if kind == "pedestrian":
+        return PhaseCycle(gait_cycle_length(length, height), PEDESTRIAN_PHASES - 1, 1, True)
+    return PhaseCycle(pedal_cycle_length(), PEDAL_PHASES, 0, False)
+
+
 def phase_for_distance(kind: str, distance: float, size: tuple[float, float, float], moving: bool = True) -> int:
     """The pose of an actor that has travelled ``distance`` metres, so that a sequence cycles its poses.
 
@@ -185,15 +215,9 @@ def phase_for_distance(kind: str, distance: float, size: tuple[float, float, flo
     or the standing pose 0 when ``moving`` is False. Bicycles: crank positions 0..7 over one
     crank revolution (they stop turning when not moving). Kinds without poses: 0.
     """
-    spec = _spec(kind)
-    if not spec.phases:
-        return 0
     if not math.isfinite(distance):
         raise ValueError(f"{kind}: distance must be a finite number of metres, got {distance!r}")
-    length, _, height = _check_size(kind, *size)
-    if kind == "pedestrian":
-        return walking_phase(distance, gait_cycle_length(length, height)) if moving else 0
-    return math.floor(distance / pedal_cycle_length() * PEDAL_PHASES) % PEDAL_PHASES
+    return int(phase_cycle(kind, size).phases(np.array([distance]), np.array([moving]))[0])
 
 
 class AssetLibrary:

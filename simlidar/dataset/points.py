@@ -24,63 +24,68 @@ __all__ = ["decode_points", "encode_points"]
 _JIT = {"nogil": True, "cache": True, "error_model": "numpy"}
 
 
+@njit(**_JIT, inline="always")
+def _predict(sx, sy, sz, wx, wy, wz, r, dx, dy, dz, t, j):
+    """Coordinate j of the predicted point of a pixel at range r (> 0), beam d, firing time t."""
+    if j == 0:
+        return t * sx + r * (dx + t * (wy * dz - wz * dy))
+    if j == 1:
+        return t * sy + r * (dy + t * (wz * dx - wx * dz))
+    return t * sz + r * (dz + t * (wx * dy - wy * dx))
+
+
 @njit(**_JIT)
-def _predict(rng, dirs, u, motion, out):
-    """out (N, 3) float32: the predicted point of each pixel of range rng (N,), 0 where rng is 0."""
+def _code(rng, dirs, u, motion, src, pred, pred_bits, out, encode):
+    """Encode (src: the points' int32 bits, out: uint32 codes) or decode (src: codes, out: int32 bits).
+
+    ``pred`` (N, 3) float32 and ``pred_bits``, its int32 view, hold each prediction once rounded.
+    """
     sx, sy, sz, wx, wy, wz = motion[0], motion[1], motion[2], motion[3], motion[4], motion[5]
     for i in range(rng.size):
         r = float(rng[i])
-        if r == 0.0:
-            out[i, 0] = 0.0
-            out[i, 1] = 0.0
-            out[i, 2] = 0.0
-            continue
         dx, dy, dz = float(dirs[i, 0]), float(dirs[i, 1]), float(dirs[i, 2])
-        t = u[i]
-        out[i, 0] = t * sx + r * (dx + t * (wy * dz - wz * dy))
-        out[i, 1] = t * sy + r * (dy + t * (wz * dx - wx * dz))
-        out[i, 2] = t * sz + r * (dz + t * (wx * dy - wy * dx))
+        for j in range(3):
+            pred[i, j] = 0.0 if r == 0.0 else _predict(sx, sy, sz, wx, wy, wz, r, dx, dy, dz, u[i], j)
+            p = np.int64(pred_bits[i, j])
+            if encode:
+                d = np.int64(src[i, j]) - p
+                d = ((d + 2**31) & 0xFFFFFFFF) - 2**31  # the difference modulo 2**32, as int32
+                out[i, j] = ((d << 1) ^ (d >> 63)) & 0xFFFFFFFF  # zig-zag: small magnitudes, small codes
+            else:
+                z = np.int64(src[i, j])
+                v = (p + ((z >> 1) ^ -(z & 1))) & 0xFFFFFFFF
+                out[i, j] = v - 2**32 if v >= 2**31 else v
 
 
-@njit(**_JIT)
-def _encode(bits, pred_bits, out):
-    for i in range(bits.size):
-        d = np.int64(bits[i]) - np.int64(pred_bits[i])
-        d = ((d + 2**31) & 0xFFFFFFFF) - 2**31  # the difference modulo 2**32, as int32
-        out[i] = np.uint32(((d << 1) ^ (d >> 63)) & 0xFFFFFFFF)  # zig-zag: small magnitudes, small codes
-
-
-@njit(**_JIT)
-def _decode(codes, pred_bits, out):
-    for i in range(codes.size):
-        z = np.int64(codes[i])
-        d = (z >> 1) ^ -(z & 1)
-        v = (np.int64(pred_bits[i]) + d) & 0xFFFFFFFF
-        out[i] = np.int32(v - 2**32 if v >= 2**31 else v)
-
-
-def _prediction(rng: np.ndarray, dirs: np.ndarray, u: np.ndarray, motion: np.ndarray) -> np.ndarray:
-    pred = np.empty((rng.size, 3), np.float32)
-    _predict(rng.reshape(-1), dirs.reshape(-1, 3), u.reshape(-1), np.asarray(motion, np.float64), pred)
-    return pred
+def _run(rng, dirs, u, motion, src, out_dtype, encode: bool) -> np.ndarray:
+    n = rng.size
+    pred = np.empty((n, 3), np.float32)
+    out = np.empty((n, 3), out_dtype)
+    _code(
+        np.ascontiguousarray(rng, np.float32).reshape(-1),
+        np.ascontiguousarray(dirs, np.float32).reshape(-1, 3),
+        np.ascontiguousarray(u, np.float64).reshape(-1),
+        np.ascontiguousarray(motion, np.float64),
+        src.reshape(-1, 3),
+        pred,
+        pred.view(np.int32),
+        out,
+        encode,
+    )
+    return out
 
 
 def encode_points(xyz: np.ndarray, rng: np.ndarray, dirs: np.ndarray, u: np.ndarray, motion: np.ndarray) -> np.ndarray:
     """(H, W, 3) uint32 codes of the points ``xyz`` (H, W, 3) float32, given range (H, W) float32,
     beam directions (H, W, 3) float32, firing times u (H, W) float64 (rotations, -1..0) and the
     sweep's motion (6,) float64. :func:`decode_points` on the same inputs gives ``xyz`` back, bit for bit."""
-    xyz = np.ascontiguousarray(xyz, np.float32)
-    pred = _prediction(np.ascontiguousarray(rng, np.float32), dirs, u, motion)
-    codes = np.empty(xyz.size, np.uint32)
-    _encode(xyz.reshape(-1).view(np.int32), pred.reshape(-1).view(np.int32), codes)
-    return codes.reshape(xyz.shape)
+    bits = np.ascontiguousarray(xyz, np.float32).view(np.int32)
+    return _run(rng, dirs, u, motion, bits, np.uint32, True).reshape(np.shape(xyz))
 
 
 def decode_points(
     codes: np.ndarray, rng: np.ndarray, dirs: np.ndarray, u: np.ndarray, motion: np.ndarray
 ) -> np.ndarray:
     """(H, W, 3) float32 points from their codes (see :func:`encode_points`)."""
-    pred = _prediction(np.ascontiguousarray(rng, np.float32), dirs, u, motion)
-    out = np.empty(codes.size, np.int32)
-    _decode(np.ascontiguousarray(codes, np.uint32).reshape(-1), pred.reshape(-1).view(np.int32), out)
-    return out.view(np.float32).reshape(codes.shape)
+    codes = np.ascontiguousarray(codes, np.uint32)
+    return _run(rng, dirs, u, motion, codes, np.int32, False).view(np.float32).reshape(codes.shape)

@@ -1,7 +1,7 @@
 """Shards of format v2: one file of Blosc2-compressed arrays, frame by frame, with an index at its end.
 
     b"SLIDARv2"                      magic
-    chunk, chunk, ...                one Blosc2 chunk per array of each frame (zstd level 1, byte shuffle)
+    chunk, chunk, ...                one Blosc2 chunk per array of each frame (LZ4 level 9, byte shuffle)
     footer                           JSON: {"frames": [{name: [offset, length, dtype, shape], ...}, ...]}
     uint64 little-endian             the footer's length in bytes
     b"SLIDARv2"                      magic again: a shard cut short is told from a whole one
@@ -28,8 +28,9 @@ __all__ = ["MAGIC", "ShardError", "ShardReader", "ShardWriter"]
 
 MAGIC = b"SLIDARv2"
 _TAIL = struct.Struct("<Q8s")
-# zstd level 1 after a byte shuffle: 3.0x on os1-64 frames at ~800 MiB/s compressing, ~2 GiB/s back.
-_CPARAMS = {"codec": blosc2.Codec.ZSTD, "clevel": 1, "filters": [blosc2.Filter.SHUFFLE], "filters_meta": [0]}
+# LZ4 after a byte shuffle: reading is the hot path (training reads every frame many times), and LZ4
+# decompresses v2's arrays 2.3x faster than zstd level 1 for 19 % more bytes (docs/dataset-format.md).
+_CPARAMS = {"codec": blosc2.Codec.LZ4, "clevel": 9, "filters": [blosc2.Filter.SHUFFLE], "filters_meta": [0]}
 
 
 class ShardError(ValueError):
@@ -129,7 +130,7 @@ class ShardReader:
                     raise ShardError(f"{self.path}: {name} of frame {slot} is damaged ({exc})") from None
                 if held != array.nbytes:
                     raise ShardError(f"{self.path}: {name} of frame {slot} holds {held} bytes, not {array.nbytes}")
-                blosc2.decompress2(chunk, dst=array.reshape(-1).view(np.uint8))
+                blosc2.decompress2(chunk, dst=array.reshape(-1).view(np.uint8), nthreads=1)
             out[name] = array
         return out
 
