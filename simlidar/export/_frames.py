@@ -1,0 +1,112 @@
+"""The frames an export needs, read through the reader API only (``simlidar.dataset``).
+
+One ``Dataset.read`` per frame decompresses exactly the arrays used (not the velocity image,
+the labels image or the trajectories), which is most of an export's time.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..dataset import Dataset
+from ._visibility import lidar_visibility
+
+__all__ = ["ExportFrame", "dataset_identity", "frame_locations", "map_types", "read_frames"]
+
+_ARRAYS = (
+    "timestamp", "ego_pose", "boxes", "classes", "types", "track_ids", "velocities", "num_points",
+    "xyz", "valid", "intensity", "instance",
+)  # fmt: skip
+
+
+@dataclass(frozen=True, eq=False)
+class ExportFrame:
+    """One frame, reduced to what the writers use. Everything is in the sensor frame at the sweep's end.
+
+    points (M, 3) float32, intensity (M,) float32 (as stored, ~0..1), ring (M,) int64: the valid returns
+    in range-image order (row by row); ring is the row (0 = highest beam).
+    visibility (N,): lidar_visibility of each box.
+    """
+
+    index: int
+    sequence: int
+    index_in_sequence: int
+    timestamp: float
+    ego_pose: np.ndarray
+    boxes: np.ndarray
+    classes: np.ndarray
+    types: np.ndarray
+    track_ids: np.ndarray
+    velocities: np.ndarray
+    num_points: np.ndarray
+    points: np.ndarray
+    intensity: np.ndarray
+    ring: np.ndarray
+    visibility: np.ndarray
+
+
+def dataset_identity(manifest: dict) -> str:
+    """Hex digest of what makes a dataset itself (scenario, seeds, sensor, frame counts), not where it lies.
+
+    Tokens derive from it, so exporting the same dataset twice, from anywhere, gives the same bytes.
+    """
+    keys = ("format", "scenario", "seed", "effects", "sensor", "sequences", "frames_per_sequence", "frames_written")
+    text = json.dumps({k: manifest.get(k) for k in keys}, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def frame_locations(dataset: Dataset, frames: Sequence[int] | None = None) -> list[tuple[int, int, int]]:
+    """(index, sequence, index_in_sequence) of the frames to export (default: all), in dataset order."""
+    where: dict[int, tuple[int, int]] = {}
+    for seq in range(dataset.num_sequences):
+        span = dataset.sequence_frames(seq)
+        for k, i in enumerate(span):
+            where[i] = (seq, k)
+    chosen = range(len(dataset)) if frames is None else sorted(set(int(i) for i in frames))
+    missing = [i for i in chosen if i not in where]
+    if missing:
+        raise ValueError(f"frame {missing[0]} out of range: the dataset has {len(dataset)} frames")
+    return [(i, *where[i]) for i in chosen]
+
+
+def read_frames(dataset: Dataset, locations: Sequence[tuple[int, int, int]]) -> Iterator[ExportFrame]:
+    elevation = dataset.sensor.elevation
+    for index, sequence, k in locations:
+        a = dataset.read(index, _ARRAYS)
+        valid = a["valid"]
+        boxes = np.asarray(a["boxes"], np.float64).reshape(-1, 7)
+        yield ExportFrame(
+            index=index,
+            sequence=sequence,
+            index_in_sequence=k,
+            timestamp=float(a["timestamp"]),
+            ego_pose=np.asarray(a["ego_pose"], np.float64),
+            boxes=boxes,
+            classes=a["classes"],
+            types=np.asarray(a["types"], dtype=str),
+            track_ids=a["track_ids"],
+            velocities=np.asarray(a["velocities"], np.float64).reshape(-1, 3),
+            num_points=a["num_points"],
+            points=a["xyz"][valid],
+            intensity=a["intensity"][valid],
+            ring=np.nonzero(valid)[0],
+            visibility=lidar_visibility(
+                boxes, a["track_ids"], a["num_points"], a["xyz"], valid, a["instance"], elevation
+            ),
+        )
+
+
+def map_types(
+    types: np.ndarray, classes: np.ndarray, by_type: dict[str, str], by_class: dict[int, str], fallback: str
+) -> np.ndarray:
+    """(N,) target names: a type's own entry if it has one, else its class's (SUMO vTypes are user-named),
+    else ``fallback``."""
+    out = np.array([by_class.get(int(c), fallback) for c in classes], dtype=object)
+    for t, name in by_type.items():
+        out[types == t] = name
+    return out.astype(str)
