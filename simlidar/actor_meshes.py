@@ -99,8 +99,14 @@ class ActorMeshes:
             self._cycles.append(cycle)
         return self._cycles.index(cycle)
 
-    def __call__(self, state: TrafficState) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Each actor's LiDAR asset index (N,), label box size (N, 3) and pose actor -> world (N, 4, 4)."""
+    def __call__(
+        self, state: TrafficState, near: np.ndarray | None = None
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Each actor's LiDAR asset index (N,), label box size (N, 3) and pose actor -> world (N, 4, 4).
+
+        near: (N,) bool, the actors the LiDAR may see; only theirs are built (the others' index
+        is -1 until they come near). Default: all.
+        """
         rows = self._rows(state)
         speeds = np.linalg.norm(state.velocity, axis=1)
         self._travelled[rows] += speeds * FRAME_PERIOD
@@ -112,7 +118,8 @@ class ActorMeshes:
             if cycle.count and mine.any():
                 phase[mine] = cycle.phases(distance[mine], speeds[mine] > 0.1)
         index = self._asset[rows, phase]
-        for i in np.flatnonzero(index < 0).tolist():  # the first time this actor shows this pose
+        missing = index < 0 if near is None else (index < 0) & near
+        for i in np.flatnonzero(missing).tolist():  # the first time this actor shows this pose
             r, p = rows[i], phase[i]
             l, w, h = (float(v) for v in self._size[r])
             asset = self.library.for_actor(self._names[r], self._kind[r], l, w, h, phase=int(p), salt=self.salt)

@@ -239,6 +239,12 @@ class _SequenceRun:
         self.window = StateWindow(TrackRegistry())
         self.per_state: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
 
+    def _near(self, state) -> np.ndarray:
+        """(N,) bool: the actors the LiDAR can reach (their meshes are needed), none without an ego."""
+        if state.ego is None:
+            return np.zeros(len(state), bool)
+        return np.linalg.norm(state.center[:, :2] - state.ego.center[:2], axis=1) <= self.spec.max_range + 20.0
+
     def frame(self, step: int, k: int) -> dict[str, np.ndarray]:
         """The arrays of frame ``k`` (SUMO step ``step``); the ego must be on the road then."""
         from .geometry import interpolate
@@ -261,7 +267,7 @@ class _SequenceRun:
             rows = before.rows_of(entry.tracks)
             seen = (rows >= 0) & ~state.jumped
             start[seen] = interpolate(self.per_state[step - 1][2][rows[seen]], poses[seen], back)
-        near = np.flatnonzero(np.linalg.norm(state.center[:, :2] - ego.center[:2], axis=1) <= spec.max_range + 20.0)
+        near = np.flatnonzero(self._near(state))
         actors = ActorPoses(index[near], entry.tracks[near], start[near], poses[near])
         s0, s1 = spec.sensor_pose(ego_start), spec.sensor_pose(ego.pose)
         rng = np.random.default_rng([self.seq.seed, k])
@@ -301,7 +307,7 @@ class _SequenceRun:
                 for state in sim.states(until=self.scenario.end_time + FUTURE_HORIZON):
                     step = self.window.push(state)
                     # Every state is read out, also for shards already on disk: walking poses accumulate.
-                    self.per_state[step] = self.actors_of(state)
+                    self.per_state[step] = self.actors_of(state, self._near(state))
                     self.per_state.pop(step - PAST_STEPS - 1 - ahead, None)
                     k = step - ahead - first_step  # the frame whose future is now complete
                     if not 0 <= k < seq.frames:

@@ -1,13 +1,17 @@
-"""Dataset generation speed and memory: frames per second with 1 and 2 workers, RSS over a long run.
+"""Dataset generation and reading speed, size on disk, memory.
 
-    .venv/bin/python tools/bench_generate.py                     # speed: 1 vs 2 workers
-    .venv/bin/python tools/bench_generate.py --memory 10000      # + resident memory over a long run
+    .venv/bin/python tools/bench_generate.py                                   # 1 vs 2 workers, urban-grid
+    .venv/bin/python tools/bench_generate.py --scenario random-town --workers 2 --read
+    .venv/bin/python tools/bench_generate.py --memory 10000                    # + RSS over a long run
 
 Prints one JSON object per measurement. Speed runs generate ``--frames`` frames of the embedded
-default scenario (or ``--scenario``) into temporary directories, split into as many sequences as
-workers (so that both runs do the same total work); the world cache is warmed first, so the
-figures are the steady cost of SUMO, sweeps, labels and compressed writes. The memory run
-generates one long sequence with one worker and samples the process's resident set size.
+default scenario (or ``--scenario``, with ``--sensor`` in place of its own) into temporary
+directories, in sequences of ``--frames-per-sequence`` (default: frames / 2); the same plan is
+generated once before, so the world cache is warm and the figures are the steady cost of SUMO,
+sweeps, labels and compressed writes (``cold`` runs count building each sequence's world too).
+``--read`` then reads the last dataset back on one core (every array of each frame's sweep and
+its labels). The memory run generates one long sequence with one worker and samples the
+process's resident set size.
 """
 
 from __future__ import annotations
@@ -33,23 +37,48 @@ def rss_mib() -> float:
     return float("nan")
 
 
-def speed(scenario, text: str, frames: int, workers: int, cache: Path) -> dict:
-    plan = make_plan(scenario, text, frames=frames, frames_per_sequence=frames // 2)
+def speed(plan, workers: int, cache: Path, keep: Path | None = None, measure: str = "speed") -> dict:
     with tempfile.TemporaryDirectory() as tmp:
+        out = keep if keep is not None else Path(tmp) / "ds"
         start = time.perf_counter()
-        generate(Path(tmp) / "ds", plan, workers=workers, cache_dir=cache)
+        generate(out, plan, workers=workers, cache_dir=cache)
         wall = time.perf_counter() - start
-        size = sum(p.stat().st_size for p in Path(tmp).rglob("*") if p.is_file())
+        shards = sum(p.stat().st_size for p in out.rglob("shard-*") if p.is_file())
+        size = sum(p.stat().st_size for p in out.rglob("*") if p.is_file())
     return {
-        "measure": "speed",
-        "scenario": scenario.name,
-        "sensor": scenario.sensor.preset,
+        "measure": measure,
+        "scenario": plan.scenario.name,
+        "sensor": plan.spec.name,
         "workers": workers,
-        "frames": frames,
+        "frames": plan.frames,
+        "frames_per_sequence": plan.frames_per_sequence,
         "seconds": round(wall, 2),
-        "frames_per_s": round(frames / wall, 2),
-        "mib_per_frame": round(size / frames / 2**20, 3),
+        "frames_per_s": round(plan.frames / wall, 2),
+        "shard_mib_per_frame": round(shards / plan.frames / 2**20, 3),
+        "mib_per_frame": round(size / plan.frames / 2**20, 3),
     }
+
+
+def read_speed(path: Path, repeats: int = 2) -> dict:
+    """Frames/s reading every sweep array and the labels of each frame, pinned to one core."""
+    import simlidar.dataset
+
+    cpus = os.sched_getaffinity(0)
+    os.sched_setaffinity(0, {min(cpus)})
+    try:
+        ds = simlidar.dataset.open(path)
+        best = 0.0
+        for _ in range(repeats + 1):  # the first pass compiles the decoder and fills the page cache
+            start = time.perf_counter()
+            for i in range(len(ds)):
+                f = ds[i]
+                s = f.sweep
+                for a in (s.range, s.intensity, s.xyz, s.valid, s.label, s.instance, s.velocity, s.time):
+                    assert a.size
+            best = max(best, len(ds) / (time.perf_counter() - start))
+    finally:
+        os.sched_setaffinity(0, cpus)
+    return {"measure": "read", "sensor": ds.sensor.name, "frames": len(ds), "frames_per_s": round(best, 1)}
 
 
 def memory(scenario, text: str, frames: int, cache: Path) -> dict:
@@ -81,16 +110,28 @@ def memory(scenario, text: str, frames: int, cache: Path) -> dict:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenario", default=None, help="scenario name or file (default: the embedded default)")
+    parser.add_argument("--sensor", default=None, help="sensor preset or spec file in place of the scenario's")
     parser.add_argument("--frames", type=int, default=400, help="frames per speed run (default 400)")
+    parser.add_argument("--frames-per-sequence", type=int, default=None, help="(default: frames / 2)")
+    parser.add_argument("--workers", default="1,2", help="worker counts to time, comma-separated (default 1,2)")
+    parser.add_argument("--read", action="store_true", help="read the last dataset back on one core")
     parser.add_argument("--memory", type=int, default=0, help="frames of the long memory run (0: skip)")
     args = parser.parse_args()
     scenario = scenarios.load(args.scenario)
     text = scenario.source.read_text()
-    with tempfile.TemporaryDirectory() as cache_dir:
+    plan = make_plan(
+        scenario, text, frames=args.frames, frames_per_sequence=args.frames_per_sequence or args.frames // 2,
+        sensor=args.sensor,
+    )  # fmt: skip
+    with tempfile.TemporaryDirectory() as cache_dir, tempfile.TemporaryDirectory() as keep_dir:
         cache = Path(os.environ.get("SIMLIDAR_CACHE", cache_dir))
-        speed(scenario, text, 10, 1, cache)  # warm the world cache and compiled kernels
-        for workers in (1, 2):
-            print(json.dumps(speed(scenario, text, args.frames, workers, cache)), flush=True)
+        print(json.dumps(speed(plan, 2, cache, measure="cold")), flush=True)  # warms every sequence's world
+        last = None
+        for workers in (int(w) for w in args.workers.split(",")):
+            last = Path(keep_dir) / f"ds-{workers}"
+            print(json.dumps(speed(plan, workers, cache, keep=last)), flush=True)
+        if args.read and last is not None:
+            print(json.dumps(read_speed(last)), flush=True)
         if args.memory:
             print(json.dumps(memory(scenario, text, args.memory, cache)), flush=True)
 
