@@ -23,25 +23,42 @@ class TrackRegistry:
     """Integer track ids (1, 2, ...) for (SUMO id, segment) pairs, in order of first appearance.
 
     A teleport starts a new segment, hence a new track: nothing downstream ever connects the
-    positions on either side of a jump.
+    positions on either side of a jump. Actors are matched to their tracks by a sorted search of
+    ids; only a track's first state, and actors after a teleport, take a Python step.
     """
 
     def __init__(self) -> None:
-        self._ids: dict[tuple[str, int], int] = {}
+        self._ids = np.array([], dtype=str)  # SUMO ids seen, sorted
+        self._first = np.empty(0, np.int32)  # the track of each one's segment 0 (0: none yet)
+        self._later: dict[tuple[str, int], int] = {}  # tracks of later segments (after teleports)
+        self._count = 0
 
     def __call__(self, state: TrafficState) -> np.ndarray:
         """(N,) int32 track ids of a state's actors, registering the new ones."""
-        out = np.empty(len(state), np.int32)
-        ids = self._ids
-        for i, key in enumerate(zip(state.ids.tolist(), state.segment.tolist(), strict=True)):
-            track = ids.get(key)
-            if track is None:
-                track = ids[key] = len(ids) + 1
-            out[i] = track
+        ids = state.ids.astype(str)
+        new_ids = np.setdiff1d(ids, self._ids)
+        if len(new_ids):
+            merged = np.concatenate([self._ids, new_ids])
+            order = np.argsort(merged, kind="stable")
+            self._ids = merged[order]
+            self._first = np.concatenate([self._first, np.zeros(len(new_ids), np.int32)])[order]
+        pos = np.searchsorted(self._ids, ids)
+        out = self._first[pos].copy()
+        later = state.segment != 0
+        out[later] = 0
+        for i in np.flatnonzero(later).tolist():
+            out[i] = self._later.get((str(ids[i]), int(state.segment[i])), 0)
+        for i in np.flatnonzero(out == 0).tolist():  # new tracks, numbered in the state's order
+            self._count += 1
+            out[i] = self._count
+            if later[i]:
+                self._later[(str(ids[i]), int(state.segment[i]))] = self._count
+            else:
+                self._first[pos[i]] = self._count
         return out
 
     def __len__(self) -> int:
-        return len(self._ids)
+        return self._count
 
 
 @dataclass(frozen=True, eq=False)
