@@ -1,7 +1,15 @@
-"""Generation on Ray (being built)."""
+"""`simlidar generate --ray`: a dataset's sequences as Ray tasks, on a local Ray or a cluster (docs/distributed.md).
+
+Each sequence is one task in a fresh worker process (libsumo runs one simulation per process); its
+seed comes from the plan, so the files are byte for byte what :func:`simlidar.generate.generate`
+writes, whatever the number of workers. Output goes to a local (or shared) directory, written in
+place, or to an fsspec URL (``s3://bucket/prefix``, ``file:///...``): a task then generates its
+sequence in a staging directory on its worker and copies the files up. Ray and fsspec are the
+``[distributed]`` extra; they are imported only when a run starts.
+"""
 
 from __future__ import annotations
 
+from ._driver import MAX_ATTEMPTS, MAX_RETRIES, SequencesFailed, generate_on_ray
 
-def generate_on_ray(out, plan, address=None, cache_dir=None, progress=None) -> dict:
-    raise RuntimeError("--ray is not available yet")
+__all__ = ["MAX_ATTEMPTS", "MAX_RETRIES", "SequencesFailed", "generate_on_ray"]
