@@ -45,6 +45,7 @@ __all__ = [
     "finish_dataset",
     "generate",
     "make_plan",
+    "manifest_for",
     "prepare_output",
     "run_sequence",
     "scenario_spec",
@@ -474,9 +475,17 @@ def generate(
 _WRITTEN_KEYS = ("files", "complete", "frames_written")  # what the manifest adds to the plan
 
 
+def manifest_for(plan: GenerationPlan, frames_written: list[int], files: dict[str, str]) -> dict:
+    """The finished dataset's manifest: the plan, the frames each sequence has, every file's sha256."""
+    manifest = dict(plan.as_dict())
+    manifest["frames_written"] = list(frames_written)  # per sequence: fewer than planned where the ego left
+    manifest["files"] = dict(sorted(files.items()))
+    manifest["complete"] = True
+    return manifest
+
+
 def finish_dataset(out: Path, plan: GenerationPlan) -> dict:
     """Write the manifest once every sequence of ``plan`` is done in ``out``; returns it."""
-    wanted = plan.as_dict()
     files = {}
     frames = []
     for seq in plan.sequences:
@@ -485,10 +494,7 @@ def finish_dataset(out: Path, plan: GenerationPlan) -> dict:
         for path in sorted(p for p in seq_dir.rglob("*") if p.is_file() and p.name != SEQUENCE_DONE):
             files[path.relative_to(out).as_posix()] = sha256_file(path)
     files["scenario.toml"] = sha256_file(out / "scenario.toml")
-    manifest = dict(wanted)
-    manifest["frames_written"] = frames  # per sequence: fewer than planned where the ego left the road
-    manifest["files"] = dict(sorted(files.items()))
-    manifest["complete"] = True
+    manifest = manifest_for(plan, frames, files)
     _write_json(out / MANIFEST, manifest)
     (out / "plan.json").unlink(missing_ok=True)
     for seq in plan.sequences:

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..dataset.format import MANIFEST
-from ..generate import SEQUENCE_DONE, GenerationError, GenerationPlan, prepare_output, run_sequence
+from ..generate import SEQUENCE_DONE, GenerationError, GenerationPlan, manifest_for, prepare_output, run_sequence
 from ..io import sha256_file
 from ._common import THREADS, OutputFailed, Report, SequenceDone, encode_json, names, read_json
 
@@ -102,11 +102,7 @@ class UrlOutput:
             )
         files = {rel: digest for s in plan.sequences for rel, digest in done[s.index].files.items()}
         files["scenario.toml"] = hashlib.sha256(plan.scenario_text.encode()).hexdigest()
-        # The same dict as finish_dataset's: the same bytes as a local run (the file:// test compares them).
-        manifest = dict(plan.as_dict())
-        manifest["frames_written"] = [done[s.index].frames for s in plan.sequences]
-        manifest["files"] = dict(sorted(files.items()))
-        manifest["complete"] = True
+        manifest = manifest_for(plan, [done[s.index].frames for s in plan.sequences], files)
         fs.pipe_file(f"{root}/{MANIFEST}", encode_json(manifest))
         with contextlib.suppress(FileNotFoundError):
             fs.rm_file(f"{root}/plan.json")
