@@ -94,3 +94,28 @@ def test_generate_default_scenario_end_to_end(tmp_path, world_cache, capsys):
     ds = dataset.open(out)
     assert len(ds) == 3 and ds.manifest["scenario"]["name"] == "urban-grid"
     assert np.isfinite(ds[2].sweep.xyz).all()
+
+
+def test_generate_sensor_option_takes_a_spec_file_and_records_it(tmp_path, tiny_scenario, world_cache, capsys):
+    from importlib.resources import files
+
+    import simlidar.dataset as dataset
+
+    text = (files("simlidar") / "sensor" / "presets" / "hdl32e.toml").read_text()
+    spec_file = tmp_path / "coarse.toml"
+    spec_file.write_text(text.replace('name = "hdl32e"', 'name = "coarse32"').replace("columns = 1085", "columns = 256"))
+    out = tmp_path / "coarse"
+    argv = ["generate", tiny_scenario, "--out", out, "--frames", 3, "--sensor", spec_file, "--cache", world_cache]
+    assert run([*argv, "--quiet"]) == 0
+    assert "coarse32" in capsys.readouterr().out
+    ds = dataset.open(out)
+    assert ds.manifest["sensor_from"] == "--sensor" and ds.sensor.name == "coarse32"
+    assert ds[0].sweep.range.shape == (32, 256) and ds[0].sweep.valid.any()
+    assert list(dataset.validate(out)) == []
+
+
+def test_generate_refuses_an_unknown_sensor_before_writing(tmp_path, tiny_scenario, capsys):
+    out = tmp_path / "none"
+    assert run(["generate", tiny_scenario, "--out", out, "--frames", 3, "--sensor", "hdl99", "--quiet"]) == 2
+    assert "hdl99" in capsys.readouterr().err
+    assert not out.exists()
