@@ -82,13 +82,18 @@ def _check_shard(path: Path, count: int, dataset: Dataset, previous: float | Non
             except Exception as exc:  # a damaged member: zlib, CRC or header errors
                 yield f"{path}: frame {i} is damaged ({exc})", previous
                 continue
-            n = len(arrays["boxes"]) if arrays["boxes"].ndim == 2 else -1
-            bad = [f"{spec.name}: {why}" for spec in FRAME_ARRAYS if (why := spec.check(arrays[spec.name], h, w, n))]
-            if bad:
-                yield f"{path}: frame {i}: {'; '.join(bad)}", previous
+            if bad := _array_problems(path, i, arrays, FRAME_ARRAYS, h, w):
+                yield bad, previous
                 continue
             yield _frame_consistency(path, i, arrays, previous), float(arrays["timestamp"])
             previous = float(arrays["timestamp"])
+
+
+def _array_problems(path: Path, i: int, arrays: dict[str, np.ndarray], specs, h: int, w: int) -> str | None:
+    """What is wrong with the shapes and dtypes of frame ``i``'s arrays, or None."""
+    n = len(arrays["boxes"]) if arrays["boxes"].ndim == 2 else -1
+    bad = [f"{spec.name}: {why}" for spec in specs if (why := spec.check(arrays[spec.name], h, w, n))]
+    return f"{path}: frame {i}: {'; '.join(bad)}" if bad else None
 
 
 def _check_shard_v2(path: Path, count: int, dataset: Dataset, previous: float | None):
@@ -119,10 +124,8 @@ def _check_shard_v2(path: Path, count: int, dataset: Dataset, previous: float | 
             except Exception as exc:  # a damaged chunk: Blosc2 or size errors
                 yield f"{path}: frame {i} is damaged ({exc})", previous
                 continue
-            n = len(stored["boxes"]) if stored["boxes"].ndim == 2 else -1
-            bad = [f"{spec.name}: {why}" for spec in specs if (why := spec.check(stored[spec.name], h, w, n))]
-            if bad:
-                yield f"{path}: frame {i}: {'; '.join(bad)}", previous
+            if bad := _array_problems(path, i, stored, specs, h, w):
+                yield bad, previous
                 continue
             arrays = {k: v for k, v in stored.items() if k not in DERIVED_FROM["xyz"] or k == "range"}
             arrays["valid"] = stored["range"] > 0

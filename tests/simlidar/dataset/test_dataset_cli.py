@@ -103,7 +103,8 @@ def test_generate_sensor_option_takes_a_spec_file_and_records_it(tmp_path, tiny_
 
     text = (files("simlidar") / "sensor" / "presets" / "hdl32e.toml").read_text()
     spec_file = tmp_path / "coarse.toml"
-    spec_file.write_text(text.replace('name = "hdl32e"', 'name = "coarse32"').replace("columns = 1085", "columns = 256"))
+    coarse = text.replace('name = "hdl32e"', 'name = "coarse32"').replace("columns = 1085", "columns = 256")
+    spec_file.write_text(coarse)
     out = tmp_path / "coarse"
     argv = ["generate", tiny_scenario, "--out", out, "--frames", 3, "--sensor", spec_file, "--cache", world_cache]
     assert run([*argv, "--quiet"]) == 0

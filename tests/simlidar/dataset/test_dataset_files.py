@@ -85,24 +85,15 @@ def test_validate_catches_a_truncated_and_a_flipped_byte_file(tmp_path, sensor_d
 
 def test_validate_catches_a_wrong_array_even_with_a_fresh_checksum(tmp_path, sensor_dataset):
     """An array of the wrong dtype is named even when the checksum was updated to match."""
-    import json
-
-    from simlidar.dataset.shardfile import ShardReader, ShardWriter
+    from dataset_edits import rewrite_shard
 
     broken = tmp_path / "wrong"
     shutil.copytree(sensor_dataset, broken)
-    shard = broken / "seq-0000" / "shard-0000.blosc"
-    with ShardReader(shard) as reader:
-        frames = [reader.read(i, reader.names(i)) for i in range(len(reader))]
-    frames[2]["range"] = frames[2]["range"].astype(np.float64)
-    with shard.open("wb") as f:
-        writer = ShardWriter(f)
-        for arrays in frames:
-            writer.add_frame(arrays)
-        writer.close()
-    manifest = json.loads((broken / "manifest.json").read_text())
-    manifest["files"]["seq-0000/shard-0000.blosc"] = hashlib.sha256(shard.read_bytes()).hexdigest()
-    (broken / "manifest.json").write_text(json.dumps(manifest))
+
+    def widen(frames):
+        frames[2]["range"] = frames[2]["range"].astype(np.float64)
+
+    rewrite_shard(broken, "seq-0000/shard-0000.blosc", widen)
     problems = list(dataset.validate(broken))
     assert any("frame 2" in p and "range" in p and "float64" in p for p in problems), problems
 

@@ -5,7 +5,7 @@ import shutil
 
 import numpy as np
 import pytest
-from v1_dataset import write_v1
+from dataset_edits import rewrite_shard, write_v1
 
 import simlidar.dataset as dataset
 from simlidar.dataset.format import FRAME_ARRAYS
@@ -113,23 +113,12 @@ def test_generate_refuses_to_resume_a_v1_dataset(tmp_path, sensor_dataset, make_
 
 
 def test_a_damaged_points_chunk_is_named(tmp_path, sensor_dataset):
-    import hashlib
-    import json
-
     broken = tmp_path / "broken"
     shutil.copytree(sensor_dataset, broken)
-    shard = broken / "seq-0001" / "shard-0000.blosc"
-    with ShardReader(shard) as reader:
-        frames = [reader.read(i, reader.names(i)) for i in range(len(reader))]
-    frames[3]["points"][10:12] ^= np.uint32(1 << 30)  # a points code changed, the file still whole
-    shard.write_bytes(b"")
-    with shard.open("wb") as f:
-        writer = ShardWriter(f)
-        for arrays in frames:
-            writer.add_frame(arrays)
-        writer.close()
-    manifest = json.loads((broken / "manifest.json").read_text())
-    manifest["files"]["seq-0001/shard-0000.blosc"] = hashlib.sha256(shard.read_bytes()).hexdigest()
-    (broken / "manifest.json").write_text(json.dumps(manifest))
+
+    def damage(frames):
+        frames[3]["points"][10:12] ^= np.uint32(1 << 30)  # a points code changed, the file still whole
+
+    rewrite_shard(broken, "seq-0001/shard-0000.blosc", damage)
     problems = list(dataset.validate(broken))
     assert any("frame 3" in p and "points" in p for p in problems), problems
