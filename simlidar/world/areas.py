@@ -84,10 +84,10 @@ def rasterize_areas(network: RoadNetwork, grid: WorldGrid) -> np.ndarray:
         bits, grid, _polygons(network, {LaneKind.SIDEWALK, LaneKind.WALKINGAREA}, junctions=False), AreaBit.SIDEWALK
     )
     fill_polygons(bits, grid, _polygons(network, {LaneKind.CROSSING}, junctions=False), AreaBit.CROSSING)
-    sidewalk = (bits & AreaBit.SIDEWALK) != 0
-    bits[sidewalk] &= np.uint8(~(AreaBit.DRIVABLE | AreaBit.CROSSING) & 0xFF)
-    crossing = (bits & AreaBit.CROSSING) != 0
-    bits[crossing] |= np.uint8(AreaBit.DRIVABLE)
+    # Whole-raster bit arithmetic, not boolean indexing: the raster of a town has tens of millions of cells.
+    on_sidewalk = (bits & np.uint8(AreaBit.SIDEWALK)) >> 1  # 1 where a sidewalk is
+    bits &= ~(on_sidewalk * np.uint8(AreaBit.DRIVABLE | AreaBit.CROSSING))
+    bits |= (bits & np.uint8(AreaBit.CROSSING)) >> 2  # crossings are drivable (CROSSING >> 2 is DRIVABLE)
     return bits
 
 
