@@ -32,8 +32,7 @@ from .dataset.format import (
     shard_name,
 )
 from .dataset.npzfile import NpzWriter
-from .dataset.points import decode_points, encode_points
-from .dataset.shardfile import ShardWriter
+from .dataset.writer import FrameShardWriter
 from .io import atomic_write, sha256_file
 from .scenario import FRAME_PERIOD, FUTURE_HORIZON, Scenario
 from .sensor import Effects, LidarSpec, load_spec, mount_pose
@@ -320,7 +319,7 @@ class _SequenceRun:
                     if shard not in todo:
                         continue  # on disk already
                     if writer is None:
-                        writer = _ShardWriter(self.dir / shard_name(shard), self.spec)
+                        writer = FrameShardWriter(self.dir / shard_name(shard), self.spec)
                     writer.add(self.frame(step - ahead, k))
                     report(1)
                     if slot == shards[shard][1] - shards[shard][0] - 1:
@@ -347,45 +346,6 @@ def run_sequence(
         report(seq.frames)
         return
     _SequenceRun(out, plan, index, threads, cache_dir).run(report)
-
-
-class _ShardWriter:
-    """A v2 shard being written: a temporary file renamed into place by :meth:`commit`.
-
-    Frames come as the reader gives them (``FRAME_ARRAYS`` and the sweep's motion); they are stored
-    as ``STORED_ARRAYS[2]``: ``valid`` dropped (it is range > 0), ``xyz`` as points codes, checked to
-    decode to the same bits before they are written.
-    """
-
-    def __init__(self, path: Path, spec: LidarSpec):
-        from .sweep import beam_directions, firing_fractions
-
-        self._path = path
-        self._dirs, self._u = beam_directions(spec), firing_fractions(spec) - 1.0
-        self._ctx = atomic_write(path)
-        self._shard = ShardWriter(self._ctx.__enter__())
-
-    def add(self, arrays: dict[str, np.ndarray]) -> None:
-        stored = dict(arrays)
-        xyz, valid, rng, motion = stored.pop("xyz"), stored.pop("valid"), stored["range"], stored["sensor_motion"]
-        if not np.array_equal(valid, rng > 0):
-            raise AssertionError(f"{self._path}: valid is not range > 0; v2 cannot store this sweep")
-        stored["points"] = encode_points(xyz, rng, self._dirs, self._u, motion)
-        if not np.array_equal(decode_points(stored["points"], rng, self._dirs, self._u, motion).view(np.uint32),
-                              np.ascontiguousarray(xyz, np.float32).view(np.uint32)):  # fmt: skip
-            raise AssertionError(f"{self._path}: the points do not decode to themselves")
-        self._shard.add_frame(stored)
-
-    def commit(self) -> None:
-        self._shard.close()
-        self._ctx.__exit__(None, None, None)
-
-    def abort(self) -> None:
-        """Drop the temporary file (the shard stays absent)."""
-        try:
-            self._ctx.__exit__(RuntimeError, RuntimeError("aborted"), None)
-        except RuntimeError:
-            pass
 
 
 # -- the whole dataset -------------------------------------------------------------------------------------
