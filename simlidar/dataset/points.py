@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["decode_points", "encode_points"]
+__all__ = ["decode_points", "encode_points", "fit_motion"]
 
 _JIT = {"nogil": True, "cache": True, "error_model": "numpy"}
 
@@ -89,3 +89,29 @@ def decode_points(
     """(H, W, 3) float32 points from their codes (see :func:`encode_points`)."""
     codes = np.ascontiguousarray(codes, np.uint32)
     return _run(rng, dirs, u, motion, codes, np.int32, False).view(np.float32).reshape(codes.shape)
+
+
+def fit_motion(xyz: np.ndarray, rng: np.ndarray, dirs: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """(6,) the sweep motion (shift, rotation vector) that best predicts ``xyz`` from the ranges.
+
+    For data that never recorded its motion (format v1): the least-squares fit of the prediction's
+    linear model ``xyz - r d = u shift + r u (w x d)`` over the returns. Any motion decodes
+    exactly; a good one keeps the codes small.
+    """
+    valid = np.asarray(rng) > 0
+    if not valid.any():
+        return np.zeros(6)
+    t, r = u[valid], np.asarray(rng, np.float64)[valid]
+    d = np.asarray(dirs, np.float64)[valid]
+    res = np.asarray(xyz, np.float64)[valid] - r[:, None] * d
+    a = np.zeros((len(t), 3, 6))
+    a[:, [0, 1, 2], [0, 1, 2]] = t[:, None]
+    ru = r * t  # w x d = (wy dz - wz dy, wz dx - wx dz, wx dy - wy dx)
+    a[:, 0, 4], a[:, 0, 5] = ru * d[:, 2], -ru * d[:, 1]
+    a[:, 1, 5], a[:, 1, 3] = ru * d[:, 0], -ru * d[:, 2]
+    a[:, 2, 3], a[:, 2, 4] = ru * d[:, 1], -ru * d[:, 0]
+    a = a.reshape(-1, 6)
+    normal = a.T @ a
+    if np.linalg.matrix_rank(normal) < 6:  # e.g. one column of returns: keep the shift, no rotation
+        return np.concatenate([np.linalg.lstsq(a[:, :3], res.reshape(-1), rcond=None)[0], np.zeros(3)])
+    return np.linalg.solve(normal, a.T @ res.reshape(-1))

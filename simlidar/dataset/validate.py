@@ -131,19 +131,30 @@ def _check_shard_v2(path: Path, count: int, dataset: Dataset, previous: float | 
             arrays["valid"] = stored["range"] > 0
             arrays["xyz"] = decode_points(stored["points"], stored["range"], dirs, u, stored["sensor_motion"])
             problem = _frame_consistency(path, i, arrays, previous) or _points_consistency(
-                path, i, arrays, u, stored["sensor_motion"]
+                path, i, arrays, u, stored["sensor_motion"], fitted="upgraded_from" in dataset.manifest
             )
             yield problem, float(arrays["timestamp"])
             previous = float(arrays["timestamp"])
 
 
-def _points_consistency(path: Path, i: int, a: dict[str, np.ndarray], u: np.ndarray, motion: np.ndarray) -> str | None:
-    """Each decoded point lies at its range from where the sensor fired it (to float32 rounding)."""
+def _points_consistency(
+    path: Path, i: int, a: dict[str, np.ndarray], u: np.ndarray, motion: np.ndarray, fitted: bool
+) -> str | None:
+    """Each decoded point lies at its range from where the sensor fired it (to float32 rounding).
+
+    ``fitted``: the motion was fitted to the points (an upgraded v1 dataset), not the sensor's own,
+    so the firing position is known only to centimetres: the point lies within the sweep's shift
+    (and 5 cm) of its range from the sensor's end position.
+    """
     valid = a["valid"]
-    fired_from = u[valid][:, None] * motion[:3]
-    reach = np.linalg.norm(a["xyz"][valid].astype(np.float64) - fired_from, axis=1)
-    tolerance = 1e-5 * np.maximum(a["range"][valid], 1.0) + 1e-5
-    if np.any(np.abs(reach - a["range"][valid]) > tolerance):
+    rng = a["range"][valid]
+    if fitted:
+        reach = np.linalg.norm(a["xyz"][valid].astype(np.float64), axis=1)
+        tolerance = np.linalg.norm(motion[:3]) + 0.05
+    else:
+        reach = np.linalg.norm(a["xyz"][valid].astype(np.float64) - u[valid][:, None] * motion[:3], axis=1)
+        tolerance = 1e-5 * np.maximum(rng, 1.0) + 1e-5
+    if np.any(np.abs(reach - rng) > tolerance):
         return f"{path}: frame {i}: points do not lie at their ranges (damaged points codes)"
     return None
 

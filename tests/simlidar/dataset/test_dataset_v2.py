@@ -122,3 +122,48 @@ def test_a_damaged_points_chunk_is_named(tmp_path, sensor_dataset):
     rewrite_shard(broken, "seq-0001/shard-0000.blosc", damage)
     problems = list(dataset.validate(broken))
     assert any("frame 3" in p and "points" in p for p in problems), problems
+
+
+def _same_frames(a_dir, b_dir):
+    a, b = dataset.open(a_dir), dataset.open(b_dir)
+    assert len(a) == len(b)
+    for i in range(len(a)):
+        x, y = a.read(i, NAMES), b.read(i, NAMES)
+        for name in NAMES:
+            assert x[name].dtype == y[name].dtype and x[name].tobytes() == y[name].tobytes(), (i, name)
+
+
+def test_upgrade_rewrites_v1_as_v2_bit_for_bit(tmp_path, sensor_dataset, capsys):
+    from simlidar.cli import main
+
+    old = write_v1(sensor_dataset, tmp_path / "v1")
+    assert main(["upgrade", str(old), "--out", str(tmp_path / "new"), "--quiet"]) == 0
+    new = tmp_path / "new"
+    _same_frames(old, new)
+    _same_frames(sensor_dataset, new)
+    assert dataset.open(new).version == 2 and dataset.open(new).manifest["upgraded_from"] == 1
+    assert list(dataset.validate(new)) == [] and not list(new.rglob("shard-*.npz"))
+    assert sum(p.stat().st_size for p in new.rglob("shard-*")) * 2 < sum(p.stat().st_size for p in old.rglob("shard-*"))
+    # in place, then again: nothing to do
+    assert main(["upgrade", str(old), "--quiet"]) == 0
+    _same_frames(new, old)
+    assert not list(old.rglob("shard-*.npz")) and list(dataset.validate(old)) == []
+    capsys.readouterr()
+    assert main(["upgrade", str(old), "--quiet"]) == 0
+    assert "already format v2" in capsys.readouterr().out
+
+
+def test_upgrade_refuses_a_damaged_shard_and_an_existing_out(tmp_path, sensor_dataset, capsys):
+    from simlidar.cli import main
+
+    old = write_v1(sensor_dataset, tmp_path / "v1")
+    shard = old / "seq-0001" / "shard-0000.npz"
+    data = bytearray(shard.read_bytes())
+    data[len(data) // 2] ^= 1
+    shard.write_bytes(bytes(data))
+    assert main(["upgrade", str(old), "--quiet"]) == 2
+    assert str(shard) in capsys.readouterr().err
+    assert dataset.open(old).version == 1 and not list(old.rglob("*.blosc"))  # still the v1 dataset it was
+    (tmp_path / "taken").mkdir()
+    assert main(["upgrade", str(old), "--out", str(tmp_path / "taken"), "--quiet"]) == 2
+    assert "exists" in capsys.readouterr().err
