@@ -12,6 +12,7 @@ in arrays over its life; per state, actors are matched to those arrays by a sort
 from __future__ import annotations
 
 from collections.abc import Iterable
+from pathlib import Path
 
 import numpy as np
 
@@ -30,12 +31,15 @@ class ActorMeshes:
     """Per-state actor assets for one LiDAR over one sequence (call once per 0.1 s state, in order).
 
     salt: mixed into the variant pick (the scenario name), so scenarios differ in their fleets.
+    cache_dir: where built assets are kept for the next process (simlidar.assets.store); None: none.
     """
 
-    def __init__(self, lidar: SpinningLidar, vtypes: Iterable[VType], salt: str) -> None:
+    def __init__(
+        self, lidar: SpinningLidar, vtypes: Iterable[VType], salt: str, cache_dir: str | Path | None = None
+    ) -> None:
         self.lidar = lidar
         self.salt = salt
-        self.library = AssetLibrary()
+        self.library = AssetLibrary(cache_dir=cache_dir)
         self._engine_asset: dict[int, int] = {}  # id(Asset) -> index among the LiDAR's assets
         self._vtypes = {v.name: v for v in vtypes}
         self.new_sequence()

@@ -12,6 +12,7 @@ import math
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -228,12 +229,18 @@ class AssetLibrary:
     cache is thread-safe; repeated requests return the very same object.
     """
 
-    def __init__(self, size_quantum: float = 1e-3) -> None:
+    def __init__(self, size_quantum: float = 1e-3, cache_dir: str | Path | None = None) -> None:
+        """cache_dir: where built assets are kept across processes (simlidar.assets.store); None: in memory only."""
         if not (math.isfinite(size_quantum) and size_quantum > 0):
             raise ValueError(f"size_quantum must be a positive number of metres, got {size_quantum!r}")
         self.size_quantum = float(size_quantum)
         self._assets: dict[tuple, Asset] = {}
         self._lock = threading.Lock()
+        self._store = None
+        if cache_dir is not None:
+            from .store import AssetStore
+
+            self._store = AssetStore(cache_dir)
 
     def get(self, kind: str, length: float, width: float, height: float, variant: int = 0, phase: int = 0) -> Asset:
         """The cached asset for this request, built on first use."""
@@ -248,9 +255,20 @@ class AssetLibrary:
         with self._lock:
             asset = self._assets.get(key)
             if asset is None:
-                l, w, h = (n * self.size_quantum for n in steps)
-                asset = make_asset(kind, l, w, h, variant, phase)
-                self._assets[key] = asset
+                asset = self._assets[key] = self._load_or_build(key)
+        return asset
+
+    def _load_or_build(self, key: tuple) -> Asset:
+        kind, steps, variant, phase = key
+        spec = _spec(kind)
+        stored = self._store.get(key) if self._store is not None else None
+        if stored is not None:
+            name, size, mesh = stored
+            return Asset(name, kind, spec.semantic, size, mesh, variant, phase if spec.phases else None)
+        l, w, h = (n * self.size_quantum for n in steps)
+        asset = make_asset(kind, l, w, h, variant, phase)
+        if self._store is not None:
+            self._store.put(key, asset.name, asset.size, asset.mesh)
         return asset
 
     def for_actor(
