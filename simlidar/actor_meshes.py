@@ -21,6 +21,7 @@ from .geometry import pose_from_xyz_yaw
 from .lidar import SpinningLidar
 from .scenario import FRAME_PERIOD, VType
 from .traffic import TrafficState
+from .world.cache import default_cache_dir
 
 __all__ = ["ActorMeshes"]
 
@@ -31,7 +32,8 @@ class ActorMeshes:
     """Per-state actor assets for one LiDAR over one sequence (call once per 0.1 s state, in order).
 
     salt: mixed into the variant pick (the scenario name), so scenarios differ in their fleets.
-    cache_dir: where built assets are kept for the next process (simlidar.assets.store); None: none.
+    cache_dir: where built assets are kept for the next process (simlidar.assets.store); default, as
+    for the worlds: ``$SIMLIDAR_CACHE`` or ``~/.cache/simlidar``.
     """
 
     def __init__(
@@ -39,7 +41,7 @@ class ActorMeshes:
     ) -> None:
         self.lidar = lidar
         self.salt = salt
-        self.library = AssetLibrary(cache_dir=cache_dir)
+        self.library = AssetLibrary(cache_dir=cache_dir if cache_dir is not None else default_cache_dir())
         self._engine_asset: dict[int, int] = {}  # id(Asset) -> index among the LiDAR's assets
         self._vtypes = {v.name: v for v in vtypes}
         self.new_sequence()
@@ -50,7 +52,6 @@ class ActorMeshes:
         self._ids = np.array([], dtype=str)  # the actors seen so far, sorted
         self._slot_of_id = np.empty(0, np.int64)  # their rows in the arrays below
         self._kind: list[str] = []
-        self._cycle: list[PhaseCycle] = []
         self._cycle_group = np.empty(0, np.int64)  # index of each row's cycle among self._cycles
         self._cycles: list[PhaseCycle] = []
         self._size = np.empty((0, 3))
@@ -72,21 +73,18 @@ class ActorMeshes:
         for i in changed:  # a box that changed size (not seen in SUMO; kept exact all the same)
             r = rows[i]
             self._size[r] = state.size[i]
-            self._cycle[r] = phase_cycle(self._kind[r], tuple(self._size[r]))
-            self._cycle_group[r] = self._group(self._cycle[r])
+            self._cycle_group[r] = self._group(phase_cycle(self._kind[r], tuple(self._size[r])))
             self._asset[r] = -1
         new = np.flatnonzero(~found)
         if len(new):
-            first = len(self._kind)
-            rows[new] = first + np.arange(len(new))
+            rows[new] = len(self._kind) + np.arange(len(new))
+            groups = []
             for i in new.tolist():  # once per actor over its life
                 vtype = self._vtypes.get(str(state.vtype[i]))
                 kind = kind_for_vtype(str(state.vclass[i]), vtype.gui_shape if vtype else None)
-                cycle = phase_cycle(kind, tuple(float(v) for v in state.size[i]))
+                groups.append(self._group(phase_cycle(kind, tuple(float(v) for v in state.size[i]))))
                 self._kind.append(kind)
-                self._cycle.append(cycle)
                 self._names.append(str(ids[i]))
-            groups = [self._group(self._cycle[r]) for r in range(first, first + len(new))]
             self._cycle_group = np.concatenate([self._cycle_group, groups]).astype(np.int64)
             self._size = np.concatenate([self._size, state.size[new]])
             self._travelled = np.concatenate([self._travelled, np.zeros(len(new))])

@@ -215,7 +215,6 @@ class _SequenceRun:
         from .lidar import SpinningLidar
         from .traffic import SumoInputs, build_inputs
         from .world import load_map_layers, load_static_world
-        from .world.cache import default_cache_dir
 
         self.plan = plan
         self.seq = seq = plan.sequences[index]
@@ -236,8 +235,7 @@ class _SequenceRun:
                 for key, value in sorted(layers.to_arrays().items()):
                     npz.add(key, value)
         self.lidar = SpinningLidar(self.spec, world.mesh, threads=threads)
-        assets = cache_dir if cache_dir is not None else default_cache_dir()
-        self.actors_of = ActorMeshes(self.lidar, self.scenario.vtypes, salt=self.scenario.name, cache_dir=assets)
+        self.actors_of = ActorMeshes(self.lidar, self.scenario.vtypes, salt=self.scenario.name, cache_dir=cache_dir)
         self.window = StateWindow(TrackRegistry())
         self.per_state: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
 

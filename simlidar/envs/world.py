@@ -38,7 +38,6 @@ from ..sweep import Sweep
 from ..traffic import SumoInputs, TrafficSim, TrafficState, build_inputs
 from ..traffic.netgen import generate_network
 from ..world import MapLayers, load_map_layers, load_static_world
-from ..world.cache import default_cache_dir
 from .route import RoutePath
 
 __all__ = ["ClosedLoopWorld", "Snapshot"]
@@ -101,8 +100,7 @@ class ClosedLoopWorld:
         except BaseException:
             shutil.rmtree(self._tmp, ignore_errors=True)
             raise
-        assets = cache_dir if cache_dir is not None else default_cache_dir()
-        self.meshes = ActorMeshes(self.lidar, scenario.vtypes, salt=scenario.name, cache_dir=assets)
+        self.meshes = ActorMeshes(self.lidar, scenario.vtypes, salt=scenario.name, cache_dir=cache_dir)
         self.sim: TrafficSim | None = None
         self.preempted = False
         self.inputs: SumoInputs | None = None
