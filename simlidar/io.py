@@ -5,15 +5,16 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
+import shutil
 import tempfile
 import zipfile
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
 from typing import BinaryIO
 
 import numpy as np
 
-__all__ = ["atomic_write", "read_npz", "sha256_file", "write_npz_atomic"]
+__all__ = ["atomic_directory", "atomic_write", "read_npz", "sha256_file", "write_npz_atomic"]
 
 
 def _umask() -> int:
@@ -41,6 +42,46 @@ def atomic_write(path: str | Path) -> Iterator[BinaryIO]:
     except BaseException:
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp)
+        raise
+
+
+@contextlib.contextmanager
+def atomic_directory(
+    out: str | Path, replace: bool = False, before_commit: Callable[[], None] | None = None
+) -> Iterator[Path]:
+    """Yield an empty temporary directory beside ``out``; when the block ends well it becomes ``out``.
+
+    On any error the temporary directory goes and ``out`` is as it was. ``out`` must not exist
+    unless ``replace``: then the old one is moved aside, the new one renamed in and the old one
+    deleted, so ``out`` is missing only for the instant between two renames and never half-written.
+    ``before_commit`` runs just before the renames (a check that may raise, e.g. that nothing took
+    ``out`` meanwhile); without it, an ``out`` that appeared meanwhile is a FileExistsError.
+    """
+    out = Path(out)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent))
+    try:
+        tmp.chmod(0o777 & ~_umask())  # mkdtemp makes 0700; the result gets a directory's usual mode
+        yield tmp
+        if before_commit is not None:
+            before_commit()
+        exists = out.exists() or out.is_symlink()
+        if exists and not replace:
+            raise FileExistsError(f"{out} exists")
+        aside = None
+        if exists:
+            aside = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".old", dir=out.parent))
+            os.rename(out, aside / "old")
+        try:
+            os.rename(tmp, out)
+        except BaseException:
+            if aside is not None:  # put the old one back
+                os.rename(aside / "old", out)
+                aside.rmdir()
+            raise
+        if aside is not None:
+            shutil.rmtree(aside)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
         raise
 
 

@@ -19,7 +19,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["decode_points", "encode_points", "fit_motion"]
+from ..sensor import LidarSpec
+from ..sweep import beam_directions, firing_fractions
+
+__all__ = ["beam_geometry", "decode_points", "encode_points", "fit_motion"]
 
 _JIT = {"nogil": True, "cache": True, "error_model": "numpy"}
 
@@ -55,6 +58,12 @@ def _code(rng, dirs, u, motion, src, pred, pred_bits, out, encode):
                 z = np.int64(src[i, j])
                 v = (p + ((z >> 1) ^ -(z & 1))) & 0xFFFFFFFF
                 out[i, j] = v - 2**32 if v >= 2**31 else v
+
+
+def beam_geometry(spec: LidarSpec) -> tuple[np.ndarray, np.ndarray]:
+    """What the codes of a sensor's points depend on: each pixel's beam direction (H, W, 3) float32
+    in the sensor frame, and its firing time u (H, W) float64 in rotations relative to the end (-1..0)."""
+    return beam_directions(spec), firing_fractions(spec) - 1.0
 
 
 def _run(rng, dirs, u, motion, src, out_dtype, encode: bool) -> np.ndarray:

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from ..sensor import LidarSpec
-from ..sweep import Sweep, beam_directions, firing_fractions
+from ..sweep import Sweep, firing_fractions
 from .format import (
     DERIVED_FROM,
     FORMAT_NAME,
@@ -27,16 +27,34 @@ from .format import (
     shard_name,
 )
 from .npzfile import NpzReader
-from .points import decode_points
+from .points import beam_geometry, decode_points
 from .shardfile import ShardReader
 
-__all__ = ["LABEL_ARRAYS", "Dataset", "DatasetError", "Frame", "FrameLabels", "open_dataset"]
+__all__ = ["LABEL_ARRAYS", "Dataset", "DatasetError", "Frame", "FrameLabels", "open_dataset", "v2_frame_arrays"]
 
 # What ``Dataset.labels`` reads: everything of a frame but its range image.
 LABEL_ARRAYS: tuple[str, ...] = (
     "timestamp", "ego_pose", "boxes", "classes", "track_ids", "velocities", "num_points",
     "future", "future_valid", "past", "past_valid",
 )  # fmt: skip
+
+
+def _v2_stored_names(names) -> list[str]:
+    """The arrays a v2 shard must give for frame arrays ``names`` (``valid`` and ``xyz`` are derived)."""
+    return sorted({n for name in names for n in DERIVED_FROM.get(name, (name,))})
+
+
+def v2_frame_arrays(stored: dict[str, np.ndarray], names, beams: tuple[np.ndarray, np.ndarray]) -> dict:
+    """Frame arrays ``names`` from a v2 shard's ``stored`` arrays (``_v2_stored_names(names)`` of them).
+
+    beams: ``points.beam_geometry(sensor)``, for decoding the points.
+    """
+    a = dict(stored)
+    if "xyz" in names:
+        a["xyz"] = decode_points(a["points"], a["range"], *beams, a["sensor_motion"])
+    if "valid" in names:
+        a["valid"] = a["range"] > 0
+    return {name: a[name] for name in names}
 
 
 class DatasetError(ValueError):
@@ -227,23 +245,16 @@ class Dataset(Sequence[Frame]):
         return self._locations[int(index) % n]
 
     @cached_property
-    def _beams(self) -> tuple[np.ndarray, np.ndarray]:
-        """The beam directions (H, W, 3) and firing times in rotations (H, W) that v2's points codes need."""
-        return beam_directions(self.sensor), firing_fractions(self.sensor) - 1.0
+    def beams(self) -> tuple[np.ndarray, np.ndarray]:
+        """The sensor's ``points.beam_geometry``: what v2's points codes are decoded with."""
+        return beam_geometry(self.sensor)
 
     def _read(self, loc: _Location, names) -> dict[str, np.ndarray]:
         data = self._shard(loc.sequence, loc.shard)
         try:
             if self.version == 1:
                 return {name: data[frame_member(loc.slot, name)] for name in names}
-            stored = {n for name in names for n in DERIVED_FROM.get(name, (name,))}
-            a = data.read(loc.slot, sorted(stored))
-            if "xyz" in names:
-                dirs, u = self._beams
-                a["xyz"] = decode_points(a["points"], a["range"], dirs, u, a["sensor_motion"])
-            if "valid" in names:
-                a["valid"] = a["range"] > 0
-            return {name: a[name] for name in names}
+            return v2_frame_arrays(data.read(loc.slot, _v2_stored_names(names)), names, self.beams)
         except KeyError as exc:
             raise DatasetError(f"{self._shard_path(loc.sequence, loc.shard)}: missing {exc}") from None
         except Exception as exc:  # zlib, CRC, Blosc2 or header errors of a damaged member

@@ -12,10 +12,9 @@ import shutil
 from collections.abc import Callable
 from pathlib import Path
 
-from ..io import atomic_write, sha256_file
-from ..sweep import beam_directions, firing_fractions
+from ..io import atomic_directory, atomic_write, sha256_file
 from .format import FORMAT_VERSION, FRAME_ARRAYS, MANIFEST, sequence_dir, shard_name
-from .points import fit_motion
+from .points import beam_geometry, fit_motion
 from .reader import Dataset, DatasetError
 from .writer import FrameShardWriter
 
@@ -32,7 +31,8 @@ def upgrade_dataset(path: str | Path, out: str | Path | None = None, progress: C
     Each v1 shard's checksum is checked before it is read. In place, the v2 shards are written
     beside the v1 ones, then the manifest, then the v1 shards are removed: a run stopped at any
     point leaves a dataset that reads (v1 until the manifest is replaced, v2 after), and running the
-    command again finishes the job. ``out`` is written in a temporary sibling and renamed into place.
+    command again finishes the job. ``out`` is written in a temporary sibling and renamed into place
+    (simlidar.io.atomic_directory).
     """
     ds = Dataset(path)
     report = progress or (lambda n: None)
@@ -47,37 +47,32 @@ def upgrade_dataset(path: str | Path, out: str | Path | None = None, progress: C
             raise DatasetError(f"--out {out} exists: choose a new directory")
         if not out.parent.is_dir():
             raise DatasetError(f"--out directory does not exist: {out.parent}")
-        work = out.with_name(f".{out.name}.upgrading")
-        shutil.rmtree(work, ignore_errors=True)
-        shutil.copytree(root, work, ignore=shutil.ignore_patterns("shard-*.npz", MANIFEST, ".*.tmp"))
-    else:
-        work = root
+        with atomic_directory(out) as work:
+            shutil.copytree(
+                root, work, ignore=shutil.ignore_patterns("shard-*.npz", MANIFEST, ".*.tmp"), dirs_exist_ok=True
+            )
+            return _convert(ds, work, report)
     try:
-        manifest = _convert(ds, work, report)
-    except BaseException:
-        if out is not None:
-            shutil.rmtree(work, ignore_errors=True)
-        else:  # the v1 manifest still rules: drop the v2 shards written so far
-            for shard in root.glob("seq-*/shard-*.blosc"):
-                shard.unlink()
+        manifest = _convert(ds, root, report)
+    except BaseException:  # the v1 manifest still rules: drop the v2 shards written so far
+        for shard in root.glob("seq-*/shard-*.blosc"):
+            shard.unlink()
         raise
-    if out is not None:
-        work.rename(out)
-    else:
-        _remove_unlisted_v1_shards(Dataset(root))
+    _remove_unlisted_v1_shards(Dataset(root))
     return manifest
 
 
 def _convert(ds: Dataset, work: Path, report: Callable[[int], None]) -> dict:
     names = [spec.name for spec in FRAME_ARRAYS]
-    dirs, u = beam_directions(ds.sensor), firing_fractions(ds.sensor) - 1.0
+    dirs, u = beam_geometry(ds.sensor)
     per_shard = int(ds.manifest["frames_per_shard"])
-    files = {rel: digest for rel, digest in ds.files().items() if not _is_v1_shard(rel)}
+    listed = ds.files()
+    files = {rel: digest for rel, digest in listed.items() if not _is_v1_shard(rel)}
     for seq in range(ds.num_sequences):
         frames = ds.sequence_frames(seq)
         for k, first in enumerate(range(frames.start, frames.stop, per_shard)):
             old = f"{sequence_dir(seq)}/{shard_name(k, 1)}"
-            if sha256_file(ds.path / old) != ds.files().get(old):
+            if sha256_file(ds.path / old) != listed.get(old):
                 raise DatasetError(f"{ds.path / old}: checksum mismatch; run `simlidar validate` (nothing upgraded)")
             new = f"{sequence_dir(seq)}/{shard_name(k, 2)}"
             writer = FrameShardWriter(work / new, ds.sensor)

@@ -9,10 +9,8 @@ from pathlib import Path
 import numpy as np
 
 from ..io import sha256_file
-from ..sweep import beam_directions, firing_fractions
-from .format import DERIVED_FROM, FRAME_ARRAYS, STORED_ARRAYS, frame_member, sequence_dir, shard_name
-from .points import decode_points
-from .reader import Dataset, DatasetError
+from .format import FRAME_ARRAYS, STORED_ARRAYS, frame_member, sequence_dir, shard_name
+from .reader import Dataset, DatasetError, v2_frame_arrays
 from .shardfile import ShardError, ShardReader
 
 __all__ = ["Problem", "validate"]
@@ -105,7 +103,7 @@ def _check_shard_v2(path: Path, count: int, dataset: Dataset, previous: float | 
     except (OSError, ShardError) as exc:
         yield f"{path}: unreadable ({exc})", previous
         return
-    dirs, u = beam_directions(dataset.sensor), firing_fractions(dataset.sensor) - 1.0
+    u = dataset.beams[1]
     with shard:
         if len(shard) != count:
             yield f"{path}: {len(shard)} frames, expected {count}", previous
@@ -127,9 +125,7 @@ def _check_shard_v2(path: Path, count: int, dataset: Dataset, previous: float | 
             if bad := _array_problems(path, i, stored, specs, h, w):
                 yield bad, previous
                 continue
-            arrays = {k: v for k, v in stored.items() if k not in DERIVED_FROM["xyz"] or k == "range"}
-            arrays["valid"] = stored["range"] > 0
-            arrays["xyz"] = decode_points(stored["points"], stored["range"], dirs, u, stored["sensor_motion"])
+            arrays = v2_frame_arrays(stored, [spec.name for spec in FRAME_ARRAYS], dataset.beams)
             problem = _frame_consistency(path, i, arrays, previous) or _points_consistency(
                 path, i, arrays, u, stored["sensor_motion"], fitted="upgraded_from" in dataset.manifest
             )

@@ -8,8 +8,7 @@ import numpy as np
 
 from ..io import atomic_write
 from ..sensor import LidarSpec
-from ..sweep import beam_directions, firing_fractions
-from .points import decode_points, encode_points
+from .points import beam_geometry, decode_points, encode_points
 from .shardfile import ShardWriter
 
 __all__ = ["FrameShardWriter"]
@@ -25,7 +24,7 @@ class FrameShardWriter:
 
     def __init__(self, path: Path, spec: LidarSpec):
         self._path = Path(path)
-        self._dirs, self._u = beam_directions(spec), firing_fractions(spec) - 1.0
+        self._dirs, self._u = beam_geometry(spec)
         self._ctx = atomic_write(self._path)
         self._shard = ShardWriter(self._ctx.__enter__())
 

@@ -4,12 +4,11 @@ from __future__ import annotations
 
 import contextlib
 import json
-import os
-import shutil
-import tempfile
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
+
+from ..io import atomic_directory
 
 __all__ = ["ExportResult", "check_target", "output_dir", "write_json"]
 
@@ -25,38 +24,14 @@ def check_target(out: Path, source: Path, force: bool) -> None:
 
 @contextlib.contextmanager
 def output_dir(out: str | Path, source: str | Path, force: bool = False) -> Iterator[Path]:
-    """Yield an empty temporary directory beside ``out``; on success it becomes ``out``.
-
-    On any error the temporary directory goes and ``out`` is as it was. With ``force`` an old ``out``
-    is moved aside, the new one renamed in, and the old one deleted: ``out`` is missing only for the
-    instant between two renames, and never half-written.
-    """
+    """Yield an empty temporary directory beside ``out``; on success it becomes ``out``
+    (simlidar.io.atomic_directory: ``out`` as it was on any error, never half-written)."""
     out = Path(out)
     check_target(out, Path(source), force)
     out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent))
-    try:
-        mask = os.umask(0)
-        os.umask(mask)
-        tmp.chmod(0o777 & ~mask)  # mkdtemp makes 0700; the result gets a directory's usual mode
+    # the target is checked again at the end: it may have appeared meanwhile
+    with atomic_directory(out, replace=force, before_commit=lambda: check_target(out, Path(source), force)) as tmp:
         yield tmp
-        check_target(out, Path(source), force)  # it may have appeared meanwhile
-        aside = None
-        if out.exists() or out.is_symlink():
-            aside = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".old", dir=out.parent))
-            os.rename(out, aside / "old")
-        try:
-            os.rename(tmp, out)
-        except BaseException:
-            if aside is not None:  # put the old one back
-                os.rename(aside / "old", out)
-                aside.rmdir()
-            raise
-        if aside is not None:
-            shutil.rmtree(aside)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
 
 
 @dataclass(frozen=True)

@@ -9,10 +9,9 @@ from dataset_edits import rewrite_shard, write_v1
 
 import simlidar.dataset as dataset
 from simlidar.dataset.format import FRAME_ARRAYS
-from simlidar.dataset.points import decode_points, encode_points
+from simlidar.dataset.points import beam_geometry, decode_points, encode_points
 from simlidar.dataset.shardfile import ShardError, ShardReader, ShardWriter
 from simlidar.sensor import load_spec
-from simlidar.sweep import beam_directions, firing_fractions
 
 NAMES = [spec.name for spec in FRAME_ARRAYS]
 
@@ -73,7 +72,7 @@ def test_a_cut_short_or_foreign_file_is_a_clear_error(tmp_path):
 @pytest.mark.parametrize("motion", [np.zeros(6), np.array([1.4, -0.2, 0.01, 0.002, -0.001, 0.05])])
 def test_points_codes_decode_to_the_same_bits(motion):
     spec = load_spec("hdl32e")
-    dirs, u = beam_directions(spec), firing_fractions(spec) - 1.0
+    dirs, u = beam_geometry(spec)
     rng = np.random.default_rng(1)
     r = rng.uniform(1.0, 120.0, spec.shape).astype(np.float32)
     r[rng.random(spec.shape) < 0.2] = 0.0
