@@ -28,8 +28,8 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
 
-from .closedloop.criteria import CRITERIA_KEYS, Criteria, RouteCompletion
-from .closedloop.events import (
+from .episode.criteria import CRITERIA_KEYS, Criteria, RouteCompletion
+from .episode.events import (
     EVENT_KINDS,
     CutIn,
     EventParams,

@@ -1,64 +1,7 @@
-"""Closed-loop scenario tests, as pure functions: the scenario's criteria and scripted events,
-the trace of an episode, and the verdicts on it.
+"""Closed-loop scenario tests run: a policy driven through a scenario's episodes in the Gymnasium
+environment (:mod:`simlidar.closedloop.runner`), the reports and failure GIFs
+(:mod:`simlidar.closedloop.report`), and ``simlidar closed-loop`` (:mod:`simlidar.closedloop.commands`).
 
-trace = EpisodeTrace(time=..., ego_xy=..., ...)          # per-step arrays of one episode
-results = evaluate_criteria(scenario.criteria, trace)    # {"no_collision": CriterionResult, ...}
-ttc = time_to_collision(ego_bev, ego_v, actor_bevs, actor_vs)
-
-Only numpy: importing this package starts no simulation and loads no ray caster.
+Above :mod:`simlidar.envs` and :mod:`simlidar.policies`; what an episode is judged by is
+:mod:`simlidar.episode`, below them all.
 """
-
-from .criteria import (
-    CRITERIA_KEYS,
-    Criteria,
-    CriterionResult,
-    RouteCompletion,
-    check_max_jerk,
-    check_max_lateral_accel,
-    check_min_ttc,
-    check_no_collision,
-    check_route_completion,
-    check_stay_on_road,
-    evaluate_criteria,
-)
-from .events import (
-    EVENT_KINDS,
-    CutIn,
-    EventParams,
-    PedestrianCrossing,
-    RedLightRunner,
-    ScriptedEvent,
-    ScriptedEventKind,
-    Side,
-    StoppedVehicle,
-    Trigger,
-)
-from .trace import EpisodeTrace
-from .ttc import time_to_collision, times_to_collision
-
-__all__ = [
-    "CRITERIA_KEYS",
-    "EVENT_KINDS",
-    "Criteria",
-    "CriterionResult",
-    "CutIn",
-    "EpisodeTrace",
-    "EventParams",
-    "PedestrianCrossing",
-    "RedLightRunner",
-    "RouteCompletion",
-    "ScriptedEvent",
-    "ScriptedEventKind",
-    "Side",
-    "StoppedVehicle",
-    "Trigger",
-    "check_max_jerk",
-    "check_max_lateral_accel",
-    "check_min_ttc",
-    "check_no_collision",
-    "check_route_completion",
-    "check_stay_on_road",
-    "evaluate_criteria",
-    "time_to_collision",
-    "times_to_collision",
-]

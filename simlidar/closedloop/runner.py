@@ -11,8 +11,8 @@ from typing import Any
 import numpy as np
 
 from ..scenario import GeneratedNetwork, Scenario
-from .criteria import CriterionResult, evaluate_criteria
-from .trace import EpisodeTrace
+from ..episode import CriterionResult, evaluate_criteria
+from ..episode import EpisodeTrace
 
 __all__ = ["EpisodeResult", "mission_of", "run_episode", "run_scenario"]
 

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from ..closedloop import time_to_collision
+from ..episode import time_to_collision
 
 __all__ = ["min_time_to_collision"]
 

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..closedloop import CutIn, PedestrianCrossing, RedLightRunner, ScriptedEvent, StoppedVehicle
+from ..episode import CutIn, PedestrianCrossing, RedLightRunner, ScriptedEvent, StoppedVehicle
 from ..scenario import VType
 from ..traffic import TrafficState
 from ..traffic.classify import semantic_of_vclasses

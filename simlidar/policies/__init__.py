@@ -1,7 +1,7 @@
 """Closed-loop policies: the careless baselines, and a rule-based planner on ground truth.
 
 Policies are chosen by name (:func:`make_policy`); ``planner-model`` is MVFuseNet driving the same
-planner, provided by ``mvfusenet.closedloop`` (torch) and found through the ``simlidar.policies``
+planner, provided by ``mvfusenet.policy`` (torch) and found through the ``simlidar.policies``
 entry point group, so this package stays torch-free.
 """
 

@@ -2,7 +2,7 @@
 
 It plans on an :class:`Obstacles` list (road users in the ego frame, now and predicted): the
 oracle's from ground truth (``obs["objects"]`` with constant velocity), or a perception model's
-detections and forecasts (``mvfusenet.closedloop``), so that the same planner measures perception.
+detections and forecasts (``mvfusenet.policy``), so that the same planner measures perception.
 
 Longitudinal control is the Intelligent Driver Model towards the nearest *blocker*: a road user
 inside the ego's corridor (its route, widened by both half-widths and a margin) now, one predicted

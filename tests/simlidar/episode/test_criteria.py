@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from simlidar.closedloop import (
+from simlidar.episode import (
     CRITERIA_KEYS,
     Criteria,
     CriterionResult,

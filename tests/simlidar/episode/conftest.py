@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from simlidar.closedloop import EpisodeTrace
+from simlidar.episode import EpisodeTrace
 
 
 def _make_trace(steps: int = 5, dt: float = 0.1, **overrides) -> EpisodeTrace:

@@ -1,5 +1,5 @@
 """Pass/fail criteria of a closed-loop episode: what a scenario's ``[criteria]`` asks, and the
-verdict of each on an :class:`~simlidar.closedloop.trace.EpisodeTrace`.
+verdict of each on an :class:`~simlidar.episode.trace.EpisodeTrace`.
 
 Every criterion is a pure function of the trace and its threshold that returns a
 :class:`CriterionResult` (the threshold, the verdict, and the worst value the episode reached);

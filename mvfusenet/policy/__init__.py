@@ -4,6 +4,6 @@ Registered as the ``planner-model`` policy (entry point group ``simlidar.policie
 ``simlidar closed-loop --policy planner-model --checkpoint RUN`` finds it without simlidar importing torch.
 """
 
-from .policy import ModelPlanner, detections_to_obstacles
+from .planner import ModelPlanner, detections_to_obstacles
 
 __all__ = ["ModelPlanner", "detections_to_obstacles"]

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from mvfusenet.checkpoint import save_checkpoint
-from mvfusenet.closedloop import ModelPlanner, detections_to_obstacles
+from mvfusenet.policy import ModelPlanner, detections_to_obstacles
 from mvfusenet.config import RVSpec, get_config
 from mvfusenet.data import uniform_elevation
 from mvfusenet.detections import FrameDetections

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from simlidar.closedloop import time_to_collision, times_to_collision
+from simlidar.episode import time_to_collision, times_to_collision
 
 CAR = 4.5, 1.8  # length, width (m)
 
