@@ -10,9 +10,8 @@ from typing import Any
 
 import numpy as np
 
+from ..episode import CriterionResult, EpisodeTrace, evaluate_criteria
 from ..scenario import GeneratedNetwork, Scenario
-from ..episode import CriterionResult, evaluate_criteria
-from ..episode import EpisodeTrace
 
 __all__ = ["EpisodeResult", "mission_of", "run_episode", "run_scenario"]
 

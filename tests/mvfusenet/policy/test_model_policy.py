@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 
 from mvfusenet.checkpoint import save_checkpoint
-from mvfusenet.policy import ModelPlanner, detections_to_obstacles
 from mvfusenet.config import RVSpec, get_config
 from mvfusenet.data import uniform_elevation
 from mvfusenet.detections import FrameDetections
 from mvfusenet.model import MVFuseNet
+from mvfusenet.policy import ModelPlanner, detections_to_obstacles
 from simlidar.closedloop.runner import run_scenario
 from simlidar.policies import make_policy
 from simlidar.scenario import load
