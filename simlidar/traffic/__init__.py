@@ -6,12 +6,12 @@ with TrafficSim(inputs) as sim:                # libsumo, one per process
         ...
 """
 
+from ..sumonet import SumoToolError
 from .classify import semantic_of_vclass, semantic_of_vclasses
 from .events import EventKind, TrafficEvent, events_from_json, events_to_json
 from .inputs import CONFIG_NAME, SumoInputs, build_inputs
 from .sim import TrafficSim
 from .state import EgoState, TrafficState
-from .sumotools import SumoToolError
 
 __all__ = [
     "CONFIG_NAME",

@@ -14,7 +14,7 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from ..scenario_format import FINE_TYPES, Scenario
-from .roadnet import RoadNet
+from ..sumonet import RoadNet
 
 __all__ = ["Trip", "generate_trips", "random_stream", "write_trips"]
 

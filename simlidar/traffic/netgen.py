@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..scenario_format import GeneratedNetwork, GridLayout, SpiderLayout
-from .sumotools import replace_generated_header, run_tool
+from ..sumonet import replace_generated_header, run_tool
 
 __all__ = ["generate_network", "netgenerate_args"]
 

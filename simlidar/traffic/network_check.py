@@ -9,9 +9,8 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from ..scenario_format import GeneratedNetwork, Scenario, ScenarioError
+from ..sumonet import RoadNet, SumoToolError
 from .netgen import generate_network
-from .roadnet import RoadNet
-from .sumotools import SumoToolError
 
 __all__ = ["check_scenario_network", "scenario_network"]
 

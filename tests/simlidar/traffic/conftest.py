@@ -8,8 +8,8 @@ from pathlib import Path
 import pytest
 
 from simlidar.scenario import Scenario, load
+from simlidar.sumonet import run_tool
 from simlidar.traffic import build_inputs
-from simlidar.traffic.sumotools import run_tool
 
 # Straight, far-apart roads (m): "east" runs +x with a 1 m sidewalk (one walking stripe, so
 # walkers queue) and goes on as "beyond", "north" runs +y, "park" is where the ego drives out

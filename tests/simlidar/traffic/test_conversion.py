@@ -8,8 +8,8 @@ import pytest
 
 from simlidar.classes import Semantic
 from simlidar.scenario import load
+from simlidar.sumonet import run_tool
 from simlidar.traffic import TrafficSim, build_inputs
-from simlidar.traffic.sumotools import run_tool
 
 # A probe vType that drives exactly at its desired speed: no speed deviation, no dawdling.
 PROBES = """

@@ -9,8 +9,8 @@ import xml.etree.ElementTree as ET
 import pytest
 
 from simlidar.scenario import ScenarioError, load
+from simlidar.sumonet import RoadNet
 from simlidar.traffic import CONFIG_NAME, SumoInputs, build_inputs
-from simlidar.traffic.roadnet import RoadNet
 
 
 @pytest.fixture(scope="module")

@@ -11,8 +11,8 @@ import pytest
 
 from simlidar.geometry import sumo_to_center
 from simlidar.scenario import load
+from simlidar.sumonet import tool_path
 from simlidar.traffic import EventKind, TrafficSim, build_inputs, events_from_json, events_to_json
-from simlidar.traffic.sumotools import tool_path
 
 
 @pytest.fixture(scope="module")

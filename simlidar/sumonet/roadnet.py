@@ -1,5 +1,5 @@
-"""The road network as the traffic generator sees it: which edges each vClass may use, how they
-connect, and routes over them (sumolib, no simulation)."""
+"""The road network as the scenario checks and the traffic generator see it: which edges each
+vClass may use, how they connect, and routes over them (sumolib, no simulation)."""
 
 from __future__ import annotations
 
