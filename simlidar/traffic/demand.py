@@ -13,7 +13,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from ..scenario_format import FINE_TYPES, Scenario
+from ..scenario import FINE_TYPES, Scenario
 from ..sumonet import RoadNet
 
 __all__ = ["Trip", "generate_trips", "random_stream", "write_trips"]

@@ -26,11 +26,9 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from ..scenario_format import GeneratedNetwork, Scenario, ScenarioError
+from ..scenario import GeneratedNetwork, Scenario, ScenarioError, check_scenario_network, generate_network
 from ..sumonet import RoadNet, replace_generated_header, run_tool
 from .demand import EGO_STREAM, generate_trips, random_stream, write_trips
-from .netgen import generate_network
-from .network_check import check_scenario_network
 
 __all__ = ["CONFIG_NAME", "SumoInputs", "build_inputs"]
 

@@ -24,11 +24,11 @@ from simlidar.scenario import (
     ScriptedEvent,
     StoppedVehicle,
     Trigger,
+    generate_network,
     load,
     scenario_path,
     shipped_scenarios,
 )
-from simlidar.traffic.netgen import generate_network
 
 KNOWN = {"hdl32e", "os1-64"}
 
@@ -451,13 +451,15 @@ def test_bad_criteria_and_events(tmp_path, extra, expected):
     assert expected in message, message
 
 
-def test_reading_without_the_network_imports_no_sumo(tmp_path):
-    # The format module alone reads a file whose route is not in the network; load refuses it.
+def test_loading_imports_no_libsumo(tmp_path):
+    # Without the network check load reads a file whose route is not in the network; with it, it
+    # refuses the file. Neither reading nor checking (sumolib and netgenerate) loads libsumo.
     path = write(tmp_path, BASE.replace('route = "random"', 'route = ["A0A1", "Q7Q8"]'))
     code = (
-        "import sys; from simlidar import scenario, scenario_format; "
-        f"s = scenario_format.read({str(path)!r}, known_sensors={{'hdl32e'}}); assert s.ego.route[1] == 'Q7Q8'; "
-        "assert not any(m.startswith(('simlidar.traffic', 'libsumo', 'sumolib')) for m in sys.modules), sys.modules"
+        "import sys; from simlidar import scenario; "
+        f"s = scenario.load({str(path)!r}, known_sensors={{'hdl32e'}}, check_network=False); "
+        "assert s.ego.route[1] == 'Q7Q8'; scenario.load(None); "
+        "assert not any(m.startswith(('simlidar.traffic', 'libsumo')) for m in sys.modules), sorted(sys.modules)"
     )
     subprocess.run([sys.executable, "-c", code], check=True)
     assert "does not exist in the network" in error_of(path)

@@ -11,9 +11,10 @@ simulation starts or anything is written.
 ``load(None)`` gives the embedded default (``urban-grid``); ``load("dense-intersection")`` a
 shipped scenario by name; ``load(path)`` any file. :func:`shipped_scenarios` lists the names.
 
-Imports flow one way: :mod:`simlidar.scenario_format` (the dataclasses and the TOML reader, no
-SUMO) <- :mod:`simlidar.traffic` <- this module, which puts the two together and re-exports the
-format's names.
+The parts: :mod:`.records` (the frozen dataclasses), :mod:`.table` (the TOML checker),
+:mod:`.parsers` (one per table), :mod:`.catalogue` (the shipped scenarios and sensor presets) and
+:mod:`.network` (netgenerate and the network checks). Imports flow one way:
+:mod:`simlidar.sumonet` <- this package <- :mod:`simlidar.traffic`.
 """
 
 from __future__ import annotations
@@ -22,43 +23,41 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from . import scenario_format
-from .scenario_format import (
+from ..episode.criteria import Criteria, RouteCompletion
+from ..episode.events import CutIn, PedestrianCrossing, RedLightRunner, ScriptedEvent, StoppedVehicle, Trigger
+from .catalogue import (
     DEFAULT_SCENARIO,
+    SUITE_PREFIX,
+    known_sensor_presets,
+    scenario_file,
+    scenario_path,
+    shipped_scenarios,
+    suite_scenarios,
+)
+from .network import check_scenario_network, generate_network, scenario_network
+from .parsers import SensorCheck, scenario_from_mapping
+from .records import (
     FINE_TYPES,
     FRAME_PERIOD,
     FUTURE_HORIZON,
-    SUITE_PREFIX,
     VEHICLE_TYPES,
-    Criteria,
-    CutIn,
     Demand,
     Ego,
     GeneratedNetwork,
     GridLayout,
     Mount,
+    Network,
     NetworkFile,
-    PedestrianCrossing,
     RandomLayout,
-    RedLightRunner,
-    RouteCompletion,
     Scenario,
     ScenarioError,
-    ScriptedEvent,
-    SensorCheck,
     SensorChoice,
     SpiderLayout,
-    StoppedVehicle,
     SumoOptions,
     Traffic,
-    Trigger,
     VType,
-    known_sensor_presets,
-    read,
-    scenario_path,
-    shipped_scenarios,
-    suite_scenarios,
 )
+from .table import read_toml
 
 __all__ = [
     "DEFAULT_SCENARIO",
@@ -74,6 +73,7 @@ __all__ = [
     "GeneratedNetwork",
     "GridLayout",
     "Mount",
+    "Network",
     "NetworkFile",
     "PedestrianCrossing",
     "RandomLayout",
@@ -82,6 +82,7 @@ __all__ = [
     "Scenario",
     "ScenarioError",
     "ScriptedEvent",
+    "SensorCheck",
     "SensorChoice",
     "SpiderLayout",
     "StoppedVehicle",
@@ -89,24 +90,16 @@ __all__ = [
     "Traffic",
     "Trigger",
     "VType",
+    "check_scenario_network",
+    "generate_network",
     "known_sensor_presets",
     "load",
     "parse",
-    "read",
+    "scenario_network",
     "scenario_path",
     "shipped_scenarios",
     "suite_scenarios",
 ]
-
-
-def _check_network(scenario: Scenario) -> Scenario:
-    """The scenario, after :func:`simlidar.traffic.network_check.check_scenario_network`."""
-    # Imported here, not at the top: simlidar.traffic loads libsumo (some 0.3 s), which merely
-    # reading this module's names should not cost.
-    from .traffic.network_check import check_scenario_network
-
-    check_scenario_network(scenario)
-    return scenario
 
 
 def load(
@@ -121,10 +114,10 @@ def load(
     known_sensors: the sensor preset names to accept (a collection, or a predicate); by default
                    the presets shipped in ``simlidar/sensor/presets``.
     check_network: also check what needs the road network (route edges); off only for callers
-                   that will do it themselves.
+                   that will do it themselves, or that only need the file's values.
     """
-    scenario = read(path_or_name, known_sensors=known_sensors)
-    return _check_network(scenario) if check_network else scenario
+    path = scenario_file(path_or_name)
+    return parse(read_toml(path), source=path.resolve(), known_sensors=known_sensors, check_network=check_network)
 
 
 def parse(
@@ -136,5 +129,9 @@ def parse(
 ) -> Scenario:
     """Validate parsed TOML, as :func:`load` does a file. Relative file names are relative to
     ``source``'s directory (or the working directory when there is no source)."""
-    scenario = scenario_format.parse(data, source=source, known_sensors=known_sensors)
-    return _check_network(scenario) if check_network else scenario
+    scenario = scenario_from_mapping(data, source=source, known_sensors=known_sensors)
+    if check_network:
+        # sumolib and netgenerate only, never simlidar.traffic: that loads libsumo (some 0.3 s),
+        # which merely reading or checking a scenario should not cost.
+        check_scenario_network(scenario)
+    return scenario

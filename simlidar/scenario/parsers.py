@@ -1,0 +1,407 @@
+"""The parsers: one per table of a scenario file, and :func:`scenario_from_mapping`, which reads a
+whole parsed TOML file into a :class:`Scenario` through them. They check everything but what needs
+the road network (:mod:`.network` does that).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Collection, Mapping
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+from ..episode.criteria import CRITERIA_KEYS, Criteria, RouteCompletion
+from ..episode.events import (
+    EVENT_KINDS,
+    CutIn,
+    EventParams,
+    PedestrianCrossing,
+    RedLightRunner,
+    ScriptedEvent,
+    StoppedVehicle,
+    Trigger,
+)
+from .catalogue import known_sensor_presets
+from .records import (
+    FINE_TYPES,
+    FRAME_PERIOD,
+    VEHICLE_TYPES,
+    Demand,
+    Ego,
+    GeneratedNetwork,
+    GridLayout,
+    Layout,
+    Mount,
+    Network,
+    NetworkFile,
+    RandomLayout,
+    Scenario,
+    ScenarioError,
+    SensorChoice,
+    SpiderLayout,
+    SumoOptions,
+    Traffic,
+    VType,
+)
+from .table import Table, existing_file
+
+__all__ = ["SensorCheck", "scenario_from_mapping"]
+
+# The sensor preset names a scenario may use: a collection, or a predicate.
+SensorCheck = Collection[str] | Callable[[str], bool]
+
+# The fine types of each traffic class (only vehicles choose among theirs).
+_CLASS_TYPES = {"vehicles": VEHICLE_TYPES, "bicycles": ("bicycle",), "pedestrians": ("pedestrian",)}
+
+_JUNCTION_TYPES = (
+    "priority",
+    "traffic_light",
+    "right_before_left",
+    "left_before_right",
+    "traffic_light_right_on_red",
+    "priority_stop",
+    "allway_stop",
+)
+
+
+def _network(top: Table, base: Path) -> Network:
+    t = top.table("network")
+    where = t.where
+    if not t.data:
+        raise ScenarioError(f"{where}: missing required table [network]")
+    if t.has("file") == t.has("generator"):
+        raise ScenarioError(f"{where}: network: expected exactly one of 'file' (a .net.xml) or 'generator'")
+    if t.has("file"):
+        path = existing_file(where, t.key("file"), base, t.raw("file"), (".net.xml", ".net.xml.gz"))
+        t.finish()
+        return NetworkFile(path)
+    kind = t.string("generator", choices=("grid", "spider", "random"))
+    p = t.table(kind)
+    if kind == "grid":
+        layout: Layout = GridLayout(
+            x_number=p.integer("x_number", 4, minimum=2, maximum=50),
+            y_number=p.integer("y_number", 4, minimum=2, maximum=50),
+            x_length=p.number("x_length", 100.0, minimum=10.0),
+            y_length=p.number("y_length", 100.0, minimum=10.0),
+            attach_length=p.number("attach_length", 0.0, minimum=0.0),
+        )
+    elif kind == "spider":
+        layout = SpiderLayout(
+            arms=p.integer("arms", 6, minimum=3, maximum=32),
+            circles=p.integer("circles", 3, minimum=1, maximum=30),
+            radius=p.number("radius", 100.0, minimum=10.0),
+            omit_center=p.boolean("omit_center", False),
+            attach_length=p.number("attach_length", 0.0, minimum=0.0),
+        )
+    else:
+        layout = RandomLayout(
+            iterations=p.integer("iterations", 50, minimum=1, maximum=5000),
+            min_distance=p.number("min_distance", 100.0, minimum=10.0),
+            max_distance=p.number("max_distance", 250.0, minimum=10.0),
+            grid=p.boolean("grid", False),
+        )
+        if layout.max_distance < layout.min_distance:
+            raise p.fail("max_distance", f"a number >= min_distance ({layout.min_distance:g})", layout.max_distance)
+    p.finish()
+    sidewalks = t.boolean("sidewalks", True)
+    crossings = t.boolean("crossings", sidewalks)
+    if crossings and not sidewalks:
+        raise t.fail("crossings", "false when sidewalks = false (crossings join sidewalks)", crossings)
+    net = GeneratedNetwork(
+        layout=layout,
+        lanes=t.integer("lanes", 1, minimum=1, maximum=8),
+        speed=t.number("speed", 13.89, minimum=0.0, strict=True),
+        sidewalks=sidewalks,
+        crossings=crossings,
+        bike_lanes=t.boolean("bike_lanes", False),
+        junctions=t.string("junctions", choices=_JUNCTION_TYPES) if t.has("junctions") else None,
+        traffic_lights=t.string("traffic_lights", "none", choices=("none", "static", "actuated")),
+    )
+    t.finish(
+        {"generator", kind, "lanes", "speed", "sidewalks", "crossings", "bike_lanes", "junctions", "traffic_lights"}
+    )
+    return net
+
+
+def _demand(t: Table, cls: str, base: Path) -> Demand:
+    density = t.number("density", 0.0, minimum=0.0)
+    per_hour = t.number("per_hour", 0.0, minimum=0.0)
+    initial = t.integer("initial", 0, minimum=0, maximum=100_000)
+    if t.has("density") and t.has("per_hour"):
+        raise ScenarioError(f"{t.where}: {t.prefix}: expected at most one of 'density' and 'per_hour'")
+    if cls == "vehicles":
+        types_t = t.table("types")
+        if not types_t.data:
+            types: tuple[tuple[str, float], ...] = (("car", 1.0),)
+        else:
+            for name in types_t.data:
+                if name not in VEHICLE_TYPES:
+                    raise types_t.fail(name, f"a vehicle type, one of {', '.join(VEHICLE_TYPES)}", name, show=False)
+            weights = {name: types_t.number(name, minimum=0.0) for name in types_t.data}
+            total = sum(weights.values())
+            if total <= 0:
+                raise ScenarioError(f"{t.where}: {types_t.prefix}: expected at least one positive weight")
+            types = tuple((name, w / total) for name, w in sorted(weights.items()) if w > 0)
+    else:
+        types = ((_CLASS_TYPES[cls][0], 1.0),)
+    files_raw = t.raw("route_files", [])
+    if not isinstance(files_raw, list):
+        raise t.fail("route_files", "a list of route file names", files_raw)
+    files = tuple(
+        existing_file(t.where, f"{t.key('route_files')}[{i}]", base, v, (".rou.xml", ".xml"))
+        for i, v in enumerate(files_raw)
+    )
+    t.finish({"density", "per_hour", "initial", "route_files"} | ({"types"} if cls == "vehicles" else set()))
+    return Demand(density=density, per_hour=per_hour, initial=initial, types=types, route_files=files)
+
+
+def _traffic(top: Table, base: Path) -> Traffic:
+    t = top.table("traffic")
+    for name in t.data:
+        if name not in _CLASS_TYPES:
+            raise ScenarioError(
+                f"{t.where}: traffic.{name}: unknown class '{name}' (expected one of {', '.join(_CLASS_TYPES)})"
+            )
+    demands = {cls: _demand(t.table(cls), cls, base) for cls in _CLASS_TYPES}
+    t.finish(_CLASS_TYPES)
+    return Traffic(**demands)
+
+
+def _vtypes(top: Table) -> tuple[VType, ...]:
+    t = top.table("vtypes")
+    out = []
+    for name, default in FINE_TYPES.items():
+        if not t.has(name):
+            out.append(default)
+            continue
+        o = t.table(name)
+        out.append(
+            replace(
+                default,
+                length=o.number("length", default.length, minimum=0.0, strict=True),
+                width=o.number("width", default.width, minimum=0.0, strict=True),
+                height=o.number("height", default.height, minimum=0.0, strict=True),
+                max_speed=o.number("max_speed", minimum=0.0, strict=True) if o.has("max_speed") else None,
+            )
+        )
+        o.finish({"length", "width", "height", "max_speed"})
+    for name in t.data:
+        if name not in FINE_TYPES:
+            raise t.fail(name, f"a fine type, one of {', '.join(FINE_TYPES)}", name, show=False)
+    return tuple(out)
+
+
+def _ego(top: Table) -> Ego:
+    t = top.table("ego")
+    vtype = t.string("vtype", "car", choices=VEHICLE_TYPES)
+    route = t.raw("route", "random")
+    if route == "random":
+        edges = None
+    elif isinstance(route, list) and route and all(isinstance(e, str) and e for e in route):
+        edges = tuple(route)
+    else:
+        raise t.fail("route", '"random" or a non-empty list of edge ids', route)
+    ego_id = t.string("id", "ego")
+    t.finish({"vtype", "route", "id"})
+    return Ego(vtype=vtype, route=edges, id=ego_id)
+
+
+def _sensor(top: Table, base: Path, known: SensorCheck | None) -> SensorChoice:
+    t = top.table("sensor")
+    preset = t.string("preset", "hdl32e")
+    if preset.endswith(".toml") or "/" in preset:
+        preset = str(existing_file(t.where, t.key("preset"), base, preset, (".toml",)))
+    else:
+        names = known_sensor_presets() if known is None else known
+        ok = names(preset) if callable(names) else preset in names
+        if not ok:
+            listing = "" if callable(names) else f" (known: {', '.join(sorted(names)) or 'none installed'})"
+            raise ScenarioError(f"{t.where}: {t.key('preset')}: unknown sensor '{preset}'{listing}")
+    m = t.table("mount")
+    mount = Mount(xyz=m.triple("xyz"), rpy=m.triple("rpy"))
+    m.finish({"xyz", "rpy"})
+    t.finish({"preset", "mount"})
+    return SensorChoice(preset=preset, mount=mount)
+
+
+def _sumo(top: Table) -> SumoOptions:
+    t = top.table("sumo")
+    out = SumoOptions(
+        collision_action=t.string("collision_action", "remove", choices=("remove", "teleport", "warn", "none")),
+        time_to_teleport=t.number("time_to_teleport", 300.0),
+    )
+    t.finish({"collision_action", "time_to_teleport"})
+    return out
+
+
+def _criteria(top: Table) -> Criteria:
+    t = top.table("criteria")
+    t.finish(CRITERIA_KEYS)  # unknown keys first: a misspelt criterion is never silently unchecked
+
+    def threshold(name: str) -> float | None:
+        return t.number(name, minimum=0.0, strict=True) if t.has(name) else None
+
+    route = None
+    if t.has("route_completion"):
+        r = t.table("route_completion")
+        r.finish({"distance_m", "within_s"})
+        route = RouteCompletion(
+            distance_m=r.number("distance_m", minimum=0.0, strict=True),
+            within_s=r.number("within_s", minimum=0.0, strict=True),
+        )
+    return Criteria(
+        no_collision=t.boolean("no_collision", False),
+        min_ttc_s=threshold("min_ttc_s"),
+        stay_on_road=t.boolean("stay_on_road", False),
+        route_completion=route,
+        max_jerk=threshold("max_jerk"),
+        max_lateral_accel=threshold("max_lateral_accel"),
+    )
+
+
+def _trigger(t: Table, duration: float) -> Trigger:
+    t.finish({"time_s", "distance_m"})
+    if t.has("time_s") == t.has("distance_m"):
+        raise ScenarioError(f"{t.where}: {t.prefix}: expected exactly one of 'time_s' or 'distance_m'")
+    if t.has("distance_m"):
+        return Trigger("distance", t.number("distance_m", minimum=0.0))
+    time_s = t.number("time_s", minimum=0.0)
+    if time_s >= duration:  # it would never fire
+        raise t.fail("time_s", f"a time before the end of the episode (duration = {duration:g} s)", time_s)
+    return Trigger("time", time_s)
+
+
+def _side(t: Table, default: str) -> Any:
+    return t.string("side", default, choices=("left", "right"))
+
+
+def _cut_in(t: Table) -> CutIn:
+    d = CutIn()
+    return CutIn(
+        gap_m=t.number("gap_m", d.gap_m, minimum=0.0, strict=True),
+        speed_mps=t.number("speed_mps", d.speed_mps, minimum=0.0, strict=True),
+        side=_side(t, d.side),
+        vtype=t.string("vtype", d.vtype, choices=VEHICLE_TYPES),
+    )
+
+
+def _pedestrian_crossing(t: Table) -> PedestrianCrossing:
+    d = PedestrianCrossing()
+    return PedestrianCrossing(
+        offset_m=t.number("offset_m", d.offset_m, minimum=0.0),
+        speed_mps=t.number("speed_mps", d.speed_mps, minimum=0.0, strict=True),
+        occluder=t.boolean("occluder", d.occluder),
+        side=_side(t, d.side),
+    )
+
+
+def _stopped_vehicle(t: Table) -> StoppedVehicle:
+    return StoppedVehicle(vtype=t.string("vtype", StoppedVehicle().vtype, choices=VEHICLE_TYPES))
+
+
+def _red_light_runner(t: Table) -> RedLightRunner:
+    d = RedLightRunner()
+    return RedLightRunner(
+        speed_mps=t.number("speed_mps", d.speed_mps, minimum=0.0, strict=True),
+        vtype=t.string("vtype", d.vtype, choices=VEHICLE_TYPES),
+        side=_side(t, d.side),
+    )
+
+
+# Each kind's parameters: their reader and their keys. The defaults are the dataclasses' own.
+_EVENT_PARAMS: Mapping[str, tuple[Callable[[Table], EventParams], frozenset[str]]] = {
+    "cut-in": (_cut_in, frozenset({"gap_m", "speed_mps", "side", "vtype"})),
+    "pedestrian-crossing": (_pedestrian_crossing, frozenset({"offset_m", "speed_mps", "occluder", "side"})),
+    "stopped-vehicle": (_stopped_vehicle, frozenset({"vtype"})),
+    "red-light-runner": (_red_light_runner, frozenset({"speed_mps", "vtype", "side"})),
+}
+
+
+def _event(t: Table, duration: float) -> ScriptedEvent:
+    kind = t.string("kind", choices=EVENT_KINDS)
+    reader, keys = _EVENT_PARAMS[kind]
+    t.finish({"kind", "trigger", "at_m"} | keys)
+    trigger = _trigger(Table(t.required("trigger"), t.where, t.key("trigger")), duration)
+    # A time-triggered cut-in happens wherever the ego is; every other event has a place.
+    placed = kind != "cut-in" or trigger.kind == "distance"
+    at_m = t.number("at_m", minimum=0.0) if t.has("at_m") else None
+    if placed and at_m is None:
+        raise ScenarioError(
+            f"{t.where}: missing required key '{t.key('at_m')}' (where the {kind} happens, in metres along the "
+            "ego's route from its start)"
+        )
+    if not placed and at_m is not None:
+        raise t.fail(
+            "at_m", "no place for a cut-in triggered by time (it happens gap_m ahead of the ego, wherever it is)", at_m
+        )
+    return ScriptedEvent(trigger=trigger, params=reader(t), at_m=at_m)
+
+
+def _events(top: Table, duration: float) -> tuple[ScriptedEvent, ...]:
+    raw = top.raw("events", [])
+    if not isinstance(raw, list):
+        raise top.fail("events", "an array of tables ([[events]])", raw)
+    return tuple(_event(Table(item, top.where, f"events[{i}]"), duration) for i, item in enumerate(raw))
+
+
+_TOP_KEYS = {
+    "name",
+    "description",
+    "seed",
+    "duration",
+    "warmup",
+    "step_length",
+    "roi",
+    "network",
+    "traffic",
+    "ego",
+    "sensor",
+    "sumo",
+    "vtypes",
+    "criteria",
+    "events",
+}
+
+
+def scenario_from_mapping(
+    data: Mapping[str, Any],
+    *,
+    source: Path | None = None,
+    known_sensors: SensorCheck | None = None,
+) -> Scenario:
+    """Validate parsed TOML, all but the checks that need the road network. Relative file names
+    are relative to ``source``'s directory (or the working directory when there is no source)."""
+    where = str(source) if source is not None else "<scenario>"
+    base = source.parent if source is not None else Path.cwd()
+    top = Table(dict(data), where, "")
+    unknown = sorted(set(top.data) - _TOP_KEYS)
+    if unknown:
+        raise ScenarioError(f"{where}: unknown key '{unknown[0]}' (known keys: {', '.join(sorted(_TOP_KEYS))})")
+    name = top.string("name", source.stem if source is not None else "scenario")
+    step = top.number("step_length", FRAME_PERIOD, minimum=0.0, strict=True)
+    # SUMO keeps time in integer milliseconds: the step must be a whole number of ms that
+    # divides the 100 ms frame period, so that states fall exactly on every 0.1 s.
+    step_ms = step * 1000.0
+    if abs(step_ms - round(step_ms)) > 1e-6 or round(step_ms) == 0 or 100 % round(step_ms) != 0:
+        raise top.fail("step_length", "0.1 or 0.1/k s in whole milliseconds (0.1, 0.05, 0.025, 0.02, 0.01, ...)", step)
+    description = top.string("description", "")
+    seed = top.integer("seed", 0, minimum=0, maximum=2**31 - 1)
+    duration = top.number("duration", 60.0, minimum=0.0, strict=True)  # the events' time triggers need it
+    return Scenario(
+        name=name,
+        description=description,
+        seed=seed,
+        duration=duration,
+        warmup=top.number("warmup", 30.0, minimum=0.0),
+        step_length=round(step_ms) / 1000.0,
+        roi=top.number("roi", 100.0, minimum=0.0, strict=True),
+        network=_network(top, base),
+        traffic=_traffic(top, base),
+        ego=_ego(top),
+        sensor=_sensor(top, base, known_sensors),
+        sumo=_sumo(top),
+        vtypes=_vtypes(top),
+        criteria=_criteria(top),
+        events=_events(top, duration),
+        source=source,
+    )

@@ -1,0 +1,290 @@
+"""The scenario records: frozen dataclasses for what a scenario file says, their constants, and
+:class:`ScenarioError`.
+
+They hold no reading and no SUMO, so that everything else in the package (the TOML parsers, the
+catalogue, the network checks), the traffic, the envs and the dataset writer can share them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Literal
+
+from ..episode.criteria import Criteria
+from ..episode.events import ScriptedEvent
+
+__all__ = [
+    "FINE_TYPES",
+    "FRAME_PERIOD",
+    "FUTURE_HORIZON",
+    "VEHICLE_TYPES",
+    "Demand",
+    "Ego",
+    "GeneratedNetwork",
+    "GridLayout",
+    "Layout",
+    "Mount",
+    "Network",
+    "NetworkFile",
+    "RandomLayout",
+    "Scenario",
+    "ScenarioError",
+    "SensorChoice",
+    "SpiderLayout",
+    "SumoOptions",
+    "Traffic",
+    "VType",
+]
+
+# Sweeps (and therefore traffic states) come every 0.1 s: the 10 Hz of the paper's LiDARs.
+FRAME_PERIOD = 0.1
+# SUMO runs this long past the last frame, so that the last frames have their 3 s of future
+# trajectory (the prediction horizon, 30 waypoints at 0.1 s).
+FUTURE_HORIZON = 3.0
+
+
+class ScenarioError(ValueError):
+    """A scenario that cannot be run. The message names the file, the key and what was expected."""
+
+
+@dataclass(frozen=True)
+class VType:
+    """A SUMO vType: one fine type of actor. Its SUMO id is ``name``.
+
+    Sizes in metres are the box the LiDAR and the labels use. ``max_speed`` (m/s) is None to
+    keep SUMO's default for the vClass.
+    """
+
+    name: str
+    vclass: str
+    length: float
+    width: float
+    height: float
+    max_speed: float | None = None
+    gui_shape: str = ""
+
+
+# The fine types a scenario can name, with SUMO's default sizes for their vClass (SUMO docs,
+# "Vehicle Type Parameter Defaults"). Which coarse class (Semantic) each maps to is decided in
+# simlidar.traffic from the vClass, so route files with their own vTypes are treated alike.
+FINE_TYPES: Mapping[str, VType] = {
+    v.name: v
+    for v in (
+        VType("car", "passenger", 4.5, 1.8, 1.5, gui_shape="passenger"),
+        VType("truck", "truck", 7.1, 2.4, 2.4, gui_shape="truck"),
+        VType("bus", "bus", 12.0, 2.5, 3.4, gui_shape="bus"),
+        VType("motorcycle", "motorcycle", 2.2, 0.9, 1.5, gui_shape="motorcycle"),
+        VType("bicycle", "bicycle", 1.6, 0.65, 1.7, gui_shape="bicycle"),
+        # SUMO's default person is 0.215 m long, shorter than a foot: a walking person's box (legs
+        # apart) is some 0.6 m long in annotated datasets, and the asset needs that room for its gait.
+        VType("pedestrian", "pedestrian", 0.6, 0.6, 1.75, gui_shape="pedestrian"),
+    )
+}
+VEHICLE_TYPES = ("car", "truck", "bus", "motorcycle")
+
+
+@dataclass(frozen=True)
+class GridLayout:
+    """netgenerate --grid: ``x_number`` by ``y_number`` junctions, streets of the given lengths (m)."""
+
+    x_number: int = 4
+    y_number: int = 4
+    x_length: float = 100.0
+    y_length: float = 100.0
+    attach_length: float = 0.0
+
+    kind: Literal["grid"] = field(default="grid", init=False)
+
+
+@dataclass(frozen=True)
+class SpiderLayout:
+    """netgenerate --spider: ``arms`` spokes, ``circles`` rings ``radius`` m apart."""
+
+    arms: int = 6
+    circles: int = 3
+    radius: float = 100.0
+    omit_center: bool = False
+    attach_length: float = 0.0
+
+    kind: Literal["spider"] = field(default="spider", init=False)
+
+
+@dataclass(frozen=True)
+class RandomLayout:
+    """netgenerate --rand: ``iterations`` edge insertions, edges ``min_distance``..``max_distance`` m."""
+
+    iterations: int = 50
+    min_distance: float = 100.0
+    max_distance: float = 250.0
+    grid: bool = False
+
+    kind: Literal["random"] = field(default="random", init=False)
+
+
+Layout = GridLayout | SpiderLayout | RandomLayout
+
+
+@dataclass(frozen=True)
+class GeneratedNetwork:
+    """A network built by SUMO's netgenerate from parameters (seeded with the scenario's seed)."""
+
+    layout: Layout
+    lanes: int = 1
+    speed: float = 13.89
+    sidewalks: bool = True
+    crossings: bool = True
+    bike_lanes: bool = False
+    junctions: str | None = None  # netgenerate's --default.junctions.type; None keeps its default
+    # Signals at every junction where three or more roads meet: "none", or SUMO's fixed-cycle
+    # ("static") or vehicle-actuated ("actuated") programs.
+    traffic_lights: Literal["none", "static", "actuated"] = "none"
+
+
+@dataclass(frozen=True)
+class NetworkFile:
+    """A ``.net.xml`` shipped beside the scenario (absolute path after loading)."""
+
+    path: Path
+
+
+Network = GeneratedNetwork | NetworkFile
+
+
+@dataclass(frozen=True)
+class Demand:
+    """Traffic of one class.
+
+    density:     departures per hour per km of lane usable by the class (Poisson).
+    per_hour:    departures per hour over the whole network (Poisson). At most one of the two.
+    initial:     actors departing at t = 0 at random places along the network, so that a short
+                 warm-up already shows traffic (split over the fine types by weight).
+    types:       (fine type, weight) pairs, weights normalised to sum 1 (vehicles only; the other
+                 classes have a single fine type).
+    route_files: SUMO route files (absolute paths) added as they are.
+    """
+
+    density: float = 0.0
+    per_hour: float = 0.0
+    initial: int = 0
+    types: tuple[tuple[str, float], ...] = ()
+    route_files: tuple[Path, ...] = ()
+
+    def rate(self, lane_km: float) -> float:
+        """Departures per second given the lane length (km) usable by the class."""
+        return (self.density * lane_km + self.per_hour) / 3600.0
+
+    @property
+    def active(self) -> bool:
+        """Whether the scenario generates trips of this class."""
+        return self.density > 0 or self.per_hour > 0 or self.initial > 0
+
+
+@dataclass(frozen=True)
+class Traffic:
+    vehicles: Demand = Demand(types=(("car", 1.0),))
+    bicycles: Demand = Demand(types=(("bicycle", 1.0),))
+    pedestrians: Demand = Demand(types=(("pedestrian", 1.0),))
+
+    def items(self) -> tuple[tuple[str, Demand], ...]:
+        return (("vehicles", self.vehicles), ("bicycles", self.bicycles), ("pedestrians", self.pedestrians))
+
+
+@dataclass(frozen=True)
+class Ego:
+    """The ego vehicle: SUMO id ``id``, fine type ``vtype``, route as edge ids or None for a
+    seeded random route long enough for the whole run."""
+
+    vtype: str = "car"
+    route: tuple[str, ...] | None = None
+    id: str = "ego"
+
+
+@dataclass(frozen=True)
+class Mount:
+    """Sensor mounting override in the ego's vehicle frame: xyz in m, roll/pitch/yaw in rad.
+    A None part keeps the preset's value."""
+
+    xyz: tuple[float, float, float] | None = None
+    rpy: tuple[float, float, float] | None = None
+
+
+@dataclass(frozen=True)
+class SensorChoice:
+    """``preset`` is a preset name (e.g. ``hdl32e``) or the absolute path of a sensor spec file."""
+
+    preset: str = "hdl32e"
+    mount: Mount = Mount()
+
+
+@dataclass(frozen=True)
+class SumoOptions:
+    """What SUMO does with the rare accidents of microsimulation (see docs/scenario-format.md).
+
+    collision_action: SUMO's --collision.action. "remove" (default) takes both parties out, so a
+                      track ends instead of jumping; "teleport", "warn" and "none" as in SUMO.
+    time_to_teleport: SUMO's --time-to-teleport (s) for vehicles stuck in a jam; <= 0 disables.
+    """
+
+    collision_action: str = "remove"
+    time_to_teleport: float = 300.0
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated scenario. Times in s, lengths in m.
+
+    duration:    seconds of frames recorded after ``warmup``; SUMO runs
+                 ``warmup + duration + FUTURE_HORIZON`` seconds.
+    step_length: SUMO's step (0.1 s or 0.1/k); states come every :data:`FRAME_PERIOD`.
+    roi:         side of the square region of interest around the ego.
+    vtypes:      every fine type the scenario can use (defaults with its overrides applied).
+    criteria:    pass/fail checks of a closed-loop episode (none set by default).
+    events:      scripted events of a closed-loop episode, in the file's order (none by default).
+    source:      the file it was read from (None for a scenario built in code).
+    """
+
+    name: str
+    seed: int
+    duration: float
+    warmup: float
+    step_length: float
+    roi: float
+    network: Network
+    traffic: Traffic
+    ego: Ego
+    sensor: SensorChoice
+    sumo: SumoOptions = SumoOptions()
+    vtypes: tuple[VType, ...] = tuple(FINE_TYPES.values())
+    criteria: Criteria = field(default_factory=Criteria)
+    events: tuple[ScriptedEvent, ...] = ()
+    description: str = ""
+    source: Path | None = None
+
+    @property
+    def end_time(self) -> float:
+        """Time of the last frame (s)."""
+        return self.warmup + self.duration
+
+    @property
+    def sim_end(self) -> float:
+        """Where SUMO stops: the last frame plus :data:`FUTURE_HORIZON`."""
+        return self.end_time + FUTURE_HORIZON
+
+    @property
+    def substeps(self) -> int:
+        """SUMO steps per frame period."""
+        return round(FRAME_PERIOD / self.step_length)
+
+    def vtype(self, name: str) -> VType:
+        for v in self.vtypes:
+            if v.name == name:
+                return v
+        raise KeyError(name)
+
+    def with_seed(self, seed: int) -> Scenario:
+        """The same scenario with another seed (e.g. one per dataset shard)."""
+        if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**31:
+            raise ScenarioError(f"{self.name}: seed: expected an integer in [0, 2**31), got {seed!r}")
+        return replace(self, seed=seed)
