@@ -163,6 +163,12 @@ class SpinningLidar:
         self._asset_normals = np.concatenate([a.normals for a in self._assets])
         return self.num_assets - 1
 
+    def set_static(self, static: LabelledMesh) -> None:
+        """Scan another static world from now on (its BVH built here); the actor assets stay registered.
+        Setting the mesh already scanned does nothing."""
+        if static is not self.static.mesh:
+            self.static = RayCaster(static, threads=self.threads)
+
     # -- rays ------------------------------------------------------------------------------------------------
 
     def _track(self, s0: np.ndarray, s1: np.ndarray) -> _Track:

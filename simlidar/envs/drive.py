@@ -14,6 +14,7 @@ from gymnasium import spaces
 
 from ..classes import Semantic
 from ..geometry import bev_boxes, bev_boxes_overlap, center_to_sumo, pose_from_xyz_yaw, wrap_angle
+from ..scan import sensor_for
 from ..scenario import FRAME_PERIOD, Scenario
 from ..scenario import load as load_scenario
 from ..world.areas import AreaBit
@@ -116,7 +117,10 @@ class DriveEnv(gym.Env):
 
     **Seeding.** ``reset(seed=s)`` draws the episode seed from ``self.np_random``: SUMO's traffic, the
     ego's random route and every sensor effect follow it, so the same seed and actions give the same
-    episode, observation for observation.
+    episode, observation for observation. ``reset(options={"episode_seed": s})`` gives the episode seed
+    itself: with the ego left to SUMO (meta actions, ``KEEP_LANE``), the episode of a scenario with seed
+    ``s`` sweeps, step for step, exactly the frames of the dataset sequence ``simlidar generate`` ran
+    with seed ``s`` (its manifest's ``sequences[i].seed``): both scan through :class:`simlidar.scan.Scanner`.
 
     **One simulation per process.** libsumo runs one SUMO per process: several ``DriveEnv`` may be
     made, but one episode runs at a time; resetting one ends the episode another was running, whose
@@ -160,9 +164,7 @@ class DriveEnv(gym.Env):
         self._world_args = {"threads": threads, "ideal": ideal, "cache_dir": cache_dir}
         self.world: ClosedLoopWorld | None = None
 
-        from ..generate import scenario_spec
-
-        self.sensor = spec = scenario_spec(self.scenario)
+        self.sensor = spec = sensor_for(self.scenario)
         h, w = spec.shape
         channels = 5 if oracle_points else 3
         lo = np.zeros((channels, h, w), np.float32)
@@ -215,6 +217,14 @@ class DriveEnv(gym.Env):
         if self.world is None:
             self.world = ClosedLoopWorld(self.scenario, **self._world_args)
         episode_seed = int(self.np_random.integers(0, 2**31 - 1))
+        if options:
+            unknown = sorted(set(options) - {"episode_seed"})
+            if unknown:
+                raise ValueError(f"reset options: unknown key {unknown[0]!r} (known: 'episode_seed')")
+            episode_seed = options["episode_seed"]
+            if not isinstance(episode_seed, int | np.integer) or not 0 <= episode_seed < 2**31:
+                raise ValueError(f"reset option episode_seed must be an integer in [0, 2**31), got {episode_seed!r}")
+            episode_seed = int(episode_seed)
         snap = self.world.begin(episode_seed)
         ego = snap.state.ego
         self._t0 = snap.state.time
@@ -234,7 +244,6 @@ class DriveEnv(gym.Env):
         if self._snap is None or self.world is None:
             raise RuntimeError("DriveEnv.step before reset (or after close)")
         self.world.check_running()  # before any libsumo command: another env's SUMO must not be touched
-        before = self._snap.state.ego.pose
         if self.action_kind == "continuous":
             self._drive(self._continuous(action))
         else:
@@ -242,7 +251,7 @@ class DriveEnv(gym.Env):
         r = self._readout
         t_next = self._snap.state.time - self._t0 + FRAME_PERIOD
         self._events.step(t_next, r.progress_m, r.speed)
-        snap = self.world.advance(before, merge=lambda s: self._events.merge(s, t_next))
+        snap = self.world.advance(merge=lambda s: self._events.merge(s, t_next))
         state = snap.state
         if state.ego is None:  # SUMO took the ego off the network (route end, teleport)
             self._snap = snap
@@ -278,6 +287,11 @@ class DriveEnv(gym.Env):
             bool(truncated),
             self._info(snap, collision, off_road, goal, boxes),
         )
+
+    @property
+    def snapshot(self) -> Snapshot | None:
+        """The world at the last step: traffic, track ids and the sweep the observation was made from."""
+        return self._snap
 
     def render(self):
         if self.render_mode != "rgb_array":

@@ -25,18 +25,11 @@ from pathlib import Path
 import libsumo
 import numpy as np
 
-from ..actor_meshes import ActorMeshes
-from ..generate import scenario_spec
-from ..geometry import interpolate
-from ..labels import TrackRegistry
-from ..lidar import ActorPoses, SpinningLidar
 from ..mesh import LabelledMesh
-from ..scenario import FRAME_PERIOD, NetworkFile, Scenario
-from ..scenario_format import Network
-from ..sensor import Effects
+from ..scan import Scanner, first_frame_step, sensor_for
+from ..scenario import FRAME_PERIOD, Network, NetworkFile, Scenario, generate_network
 from ..sweep import Sweep
 from ..traffic import SumoInputs, TrafficSim, TrafficState, build_inputs
-from ..traffic.netgen import generate_network
 from ..world import MapLayers, load_map_layers, load_static_world
 from .route import RoutePath
 
@@ -56,12 +49,6 @@ class Snapshot:
     state: TrafficState
     tracks: np.ndarray
     sweep: Sweep | None
-
-
-def _rows(state: TrafficState, mask: np.ndarray) -> TrafficState:
-    """The actors of ``state`` where ``mask`` (N,) is True."""
-    fields = ("ids", "semantic", "vtype", "vclass", "center", "yaw", "size", "velocity", "segment", "jumped")
-    return replace(state, **{f: getattr(state, f)[mask] for f in fields})
 
 
 _PARTS_DIR: Path | None = None  # networks of the cached static parts, removed when the process exits
@@ -95,21 +82,16 @@ class ClosedLoopWorld:
         self._tmp = Path(tempfile.mkdtemp(prefix="simlidar-env-"))
         try:
             self.network, mesh, self.map = _static_parts(scenario.network, scenario.seed, cache_dir)
-            self.spec = scenario_spec(scenario)
-            self.lidar = SpinningLidar(self.spec, mesh, threads=threads)
+            self.spec = sensor_for(scenario)
+            self.scanner = Scanner(self.spec, mesh, scenario, ideal=ideal, threads=threads, cache_dir=cache_dir)
         except BaseException:
             shutil.rmtree(self._tmp, ignore_errors=True)
             raise
-        self.meshes = ActorMeshes(self.lidar, scenario.vtypes, salt=scenario.name, cache_dir=cache_dir)
         self.sim: TrafficSim | None = None
         self.preempted = False
         self.inputs: SumoInputs | None = None
         self.route: RoutePath | None = None
         self._episode = 0
-        self._seed = 0
-        self._step = 0
-        self._registry = TrackRegistry()
-        self._last: tuple[TrafficState, np.ndarray, np.ndarray] | None = None  # state, tracks, poses
 
     # -- episodes ------------------------------------------------------------------------------
 
@@ -130,34 +112,28 @@ class ClosedLoopWorld:
         self.inputs = build_inputs(episode, directory)
         self.sim = TrafficSim(self.inputs)
         _running, self.preempted = self, False
-        self._seed, self._step = seed, 0
-        self._registry = TrackRegistry()
-        self._last = None
-        self.meshes.new_sequence()
-        self.sim.advance_to(self.inputs.warmup)
-        state = self.sim.state()
-        waited = 0.0
-        while state.ego is None and waited < _EGO_WAIT_S:
+        self.scanner.begin(seed, self.inputs.warmup)
+        # Every state from the start, as a dataset's sequence reads them (walking phases count from an
+        # actor's first state), up to the first frame's step with the ego on the road.
+        first = first_frame_step(self.inputs.warmup)
+        while True:
             state = self.sim.step()
-            waited += FRAME_PERIOD
-        if state.ego is None:
-            self.end()
-            raise RuntimeError(f"scenario {self.scenario.name}, seed {seed}: SUMO did not insert the ego")
+            scanned = self.scanner.push(state)
+            if scanned.step >= first and state.ego is not None:
+                break
+            if state.time >= self.inputs.warmup + _EGO_WAIT_S:
+                self.end()
+                raise RuntimeError(f"scenario {self.scenario.name}, seed {seed}: SUMO did not insert the ego")
         self.route = self._route_path(self.inputs.ego_route, state)
-        return self._snapshot(state, None, scan=True)
+        return self._snapshot(state, scanned.tracks, scan=True)
 
-    def advance(
-        self,
-        ego_pose_before: np.ndarray | None,
-        scan: bool = True,
-        merge: Callable[[TrafficState], TrafficState] | None = None,
-    ) -> Snapshot:
+    def advance(self, scan: bool = True, merge: Callable[[TrafficState], TrafficState] | None = None) -> Snapshot:
         """SUMO's next 0.1 s (the caller has moved the ego), with the sweep over it. ``merge`` adds
         actors SUMO does not drive (scripted ones) to the state before it is scanned."""
         self.check_running()
-        self._step += 1
         state = self.sim.step()
-        return self._snapshot(merge(state) if merge is not None else state, ego_pose_before, scan)
+        state = merge(state) if merge is not None else state
+        return self._snapshot(state, self.scanner.push(state).tracks, scan)
 
     def check_running(self) -> None:
         """Raise ``RuntimeError`` unless this world's episode holds SUMO (call before any libsumo command)."""
@@ -191,40 +167,10 @@ class ClosedLoopWorld:
 
     # -- internals -----------------------------------------------------------------------------
 
-    def _snapshot(self, state: TrafficState, ego_pose_before: np.ndarray | None, scan: bool) -> Snapshot:
-        tracks = self._registry(state)
-        # Only actors the sensor can reach get meshes (a walker far away does not need its gait phase);
-        # every actor keeps its track id.
-        near = np.zeros(len(state), bool)
-        if state.ego is not None and len(state):
-            reach = self.spec.max_range + 20.0
-            near = np.linalg.norm(state.center[:, :2] - state.ego.center[:2], axis=1) <= reach
-        index, _, poses = self.meshes(_rows(state, near))
-        sweep = None
-        if scan and state.ego is not None:
-            sweep = self._sweep(state, tracks[near], index, poses, ego_pose_before, state.jumped[near])
-        self._last = (tracks[near], poses)
+    def _snapshot(self, state: TrafficState, tracks: np.ndarray, scan: bool) -> Snapshot:
+        """The pushed ``state`` with the sweep that ended at it (the scanner's, as a dataset's frame has it)."""
+        sweep = self.scanner.sweep(round(state.time / FRAME_PERIOD))[0] if scan and state.ego is not None else None
         return Snapshot(state, tracks, sweep)
-
-    def _sweep(self, state, tracks, index, poses, ego_pose_before, jumped) -> Sweep:
-        """The rotation that ends now, ego and actors interpolated over it (the rolling shutter)."""
-        spec = self.spec
-        ego = state.ego
-        back = 1.0 - spec.period / FRAME_PERIOD  # the sweep spans the last `period` s before now
-        ego_start = ego.pose if ego_pose_before is None or ego.jumped else interpolate(ego_pose_before, ego.pose, back)
-        start = poses.copy()
-        if self._last is not None and len(self._last[0]) and len(tracks):
-            last_tracks, last_poses = self._last
-            order = np.argsort(last_tracks)
-            pos = np.clip(np.searchsorted(last_tracks[order], tracks), 0, len(order) - 1)
-            seen = (last_tracks[order[pos]] == tracks) & ~jumped
-            start[seen] = interpolate(last_poses[order[pos[seen]]], poses[seen], back)
-        actors = ActorPoses(index, tracks, start, poses)
-        rng = np.random.default_rng([self._seed, self._step])
-        effects = Effects.ideal() if self.ideal else Effects()
-        return self.lidar.sweep(
-            spec.sensor_pose(ego_start), spec.sensor_pose(ego.pose), state.time, actors, effects=effects, rng=rng
-        )
 
     def _route_path(self, edges: tuple[str, ...], state: TrafficState) -> RoutePath:
         """The ego route's centre line: on each edge a lane the ego may use, joined through the junctions

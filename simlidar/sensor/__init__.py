@@ -2,7 +2,7 @@
 
 from .effects import Effects, apply_effects, detection_probability, detection_threshold, return_intensity
 from .rangeimage import azimuth_to_column, column_azimuths, elevation_to_row, project_points
-from .spec import LidarSpec, SpecError, known_presets, load_spec, mount_pose
+from .spec import LidarSpec, SpecError, known_presets, load_spec, mount_pose, spec_to_dict
 
 __all__ = [
     "Effects",
@@ -19,4 +19,5 @@ __all__ = [
     "mount_pose",
     "project_points",
     "return_intensity",
+    "spec_to_dict",
 ]

@@ -16,7 +16,16 @@ import numpy as np
 
 from ..geometry import make_pose
 
-__all__ = ["LidarSpec", "SpecError", "known_presets", "load_spec", "mount_pose", "rpy_matrix", "spec_from_dict"]
+__all__ = [
+    "LidarSpec",
+    "SpecError",
+    "known_presets",
+    "load_spec",
+    "mount_pose",
+    "rpy_matrix",
+    "spec_from_dict",
+    "spec_to_dict",
+]
 
 
 class SpecError(ValueError):
@@ -253,3 +262,23 @@ def load_spec(name_or_path: str | Path) -> LidarSpec:
     except tomllib.TOMLDecodeError as exc:
         raise SpecError(f"{source}: not valid TOML: {exc}") from None
     return spec_from_dict(data, source)
+
+
+def spec_to_dict(spec: LidarSpec) -> dict:
+    """A spec as plain JSON values (radians, metres): what a dataset's manifest records; ``LidarSpec(**d)``
+    rebuilds it exactly."""
+    return {
+        "name": spec.name,
+        "description": spec.description,
+        "elevation": spec.elevation.tolist(),
+        "azimuth_offset": spec.azimuth_offset.tolist(),
+        "columns": spec.columns,
+        "rotation_hz": spec.rotation_hz,
+        "min_range": spec.min_range,
+        "max_range": spec.max_range,
+        "range_noise_std": spec.range_noise_std,
+        "drop_probability": spec.drop_probability,
+        "range_at_10pct": spec.range_at_10pct,
+        "attenuation": spec.attenuation,
+        "mount": spec.mount.tolist(),
+    }
