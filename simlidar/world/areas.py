@@ -56,34 +56,24 @@ def lane_ring(lane: LaneShape) -> np.ndarray:
     return np.concatenate([right, left[::-1]])
 
 
-def _polygons(network: RoadNetwork, kinds: set[LaneKind], *, junctions: bool) -> list[np.ndarray]:
-    polys: list[np.ndarray] = []
-    for lane in network.lanes:
-        if lane.kind not in kinds:
-            continue
-        if lane.kind == LaneKind.WALKINGAREA:
-            polys.append(lane.points)
-        else:
-            polys.extend(lane_quads(lane))
-    if junctions:
-        polys.extend(network.junctions)
-    return polys
-
-
 def rasterize_areas(network: RoadNetwork, grid: WorldGrid) -> np.ndarray:
     """The (ny, nx) uint8 area raster of :class:`AreaBit` flags over ``grid``.
 
     Junction outlines in SUMO include the corners where walking areas lie, so walking areas (and
     sidewalks) are cut out of the drivable area, and crossings keep only their part on the road.
     """
+    # Each lane's polygons once (offsetting its edges is the costly part), filled into four bits below.
+    shapes = [[lane.points] if lane.kind == LaneKind.WALKINGAREA else list(lane_quads(lane)) for lane in network.lanes]
+
+    def polygons(kinds: set[LaneKind], junctions: bool) -> list[np.ndarray]:
+        chosen = [p for lane, polys in zip(network.lanes, shapes, strict=True) if lane.kind in kinds for p in polys]
+        return chosen + list(network.junctions) if junctions else chosen
+
     bits = np.zeros(grid.shape, np.uint8)
-    everything = set(LaneKind)
-    fill_polygons(bits, grid, _polygons(network, everything, junctions=True), AreaBit.RESERVED)
-    fill_polygons(bits, grid, _polygons(network, {LaneKind.VEHICLE}, junctions=True), AreaBit.DRIVABLE)
-    fill_polygons(
-        bits, grid, _polygons(network, {LaneKind.SIDEWALK, LaneKind.WALKINGAREA}, junctions=False), AreaBit.SIDEWALK
-    )
-    fill_polygons(bits, grid, _polygons(network, {LaneKind.CROSSING}, junctions=False), AreaBit.CROSSING)
+    fill_polygons(bits, grid, polygons(set(LaneKind), junctions=True), AreaBit.RESERVED)
+    fill_polygons(bits, grid, polygons({LaneKind.VEHICLE}, junctions=True), AreaBit.DRIVABLE)
+    fill_polygons(bits, grid, polygons({LaneKind.SIDEWALK, LaneKind.WALKINGAREA}, junctions=False), AreaBit.SIDEWALK)
+    fill_polygons(bits, grid, polygons({LaneKind.CROSSING}, junctions=False), AreaBit.CROSSING)
     # Whole-raster bit arithmetic, not boolean indexing: the raster of a town has tens of millions of cells.
     on_sidewalk = (bits & np.uint8(AreaBit.SIDEWALK)) >> 1  # 1 where a sidewalk is
     bits &= ~(on_sidewalk * np.uint8(AreaBit.DRIVABLE | AreaBit.CROSSING))

@@ -12,6 +12,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 __all__ = ["WorldGrid", "any_set", "fill_polygons", "polygon_cells"]
 
@@ -89,37 +90,83 @@ def polygon_cells(grid: WorldGrid, ring: np.ndarray) -> tuple[int, int, np.ndarr
     return r0, c0, mask
 
 
+# The compiled fill below applies polygon_cells' rule ring by ring, with the same float64 operations in
+# the same order, so it sets exactly the cells polygon_cells gives (tests/simlidar/world/test_world_polygons.py);
+# a Python loop over rings cost seconds per town.
+_JIT = {"nogil": True, "cache": True, "error_model": "numpy"}
+_OPS = {"or": 0, "clear": 1, "set": 2, "any": 3}
+
+
+@njit(**_JIT)
+def _rings_kernel(raster, x0, y0, res, xs, ys, starts, value, op):
+    """Apply ``op`` (see _OPS) to the cells inside each ring ``xs/ys[starts[p]:starts[p + 1]]``, in order;
+    for "any", return whether a cell inside has a bit of ``value`` (else False)."""
+    ny, nx = raster.shape
+    crossings = np.empty(max(int(np.max(np.diff(starts))), 1) if len(starts) > 1 else 1)
+    for p in range(len(starts) - 1):
+        a, b = starts[p], starts[p + 1]
+        n = b - a
+        if n < 3:
+            continue
+        u = (xs[a:b] - x0) / res - 0.5
+        v = (ys[a:b] - y0) / res - 0.5
+        r0, r1 = max(int(np.ceil(v.min())), 0), min(int(np.floor(v.max())), ny - 1)
+        c0, c1 = max(int(np.ceil(u.min())), 0), min(int(np.floor(u.max())), nx - 1)
+        if r1 < r0 or c1 < c0:
+            continue
+        width = c1 - c0 + 1
+        for r in range(r0, r1 + 1):
+            row = float(r)
+            m = 0
+            for i in range(n):
+                j = i + 1 if i + 1 < n else 0
+                va, vb = v[i], v[j]
+                if (va > row) != (vb > row):
+                    crossings[m] = u[i] + (row - va) * (u[j] - u[i]) / (vb - va)
+                    m += 1
+            found = np.sort(crossings[:m])
+            for q in range(0, m - 1, 2):  # even-odd: a cell is in when start <= centre < end
+                s = min(max(int(np.ceil(found[q])) - c0, 0), width)
+                e = min(max(int(np.ceil(found[q + 1])) - c0, 0), width)
+                for c in range(c0 + s, c0 + e):
+                    if op == 0:
+                        raster[r, c] |= value
+                    elif op == 1:
+                        raster[r, c] &= ~value
+                    elif op == 2:
+                        raster[r, c] = value
+                    elif raster[r, c] & value:
+                        return True
+    return False
+
+
+def _run_rings(raster: np.ndarray, grid: WorldGrid, rings: Iterable[np.ndarray], value: int, op: str) -> bool:
+    xy = [np.asarray(ring, dtype=np.float64)[:, :2] for ring in rings]
+    if not xy:
+        return False
+    starts = np.concatenate([[0], np.cumsum([len(r) for r in xy])]).astype(np.int64)
+    pts = np.concatenate(xy)
+    x0, y0 = grid.origin
+    value = raster.dtype.type(value)
+    return bool(
+        _rings_kernel(raster, float(x0), float(y0), float(grid.resolution), np.ascontiguousarray(pts[:, 0]),
+                      np.ascontiguousarray(pts[:, 1]), starts, value, _OPS[op])
+    )  # fmt: skip
+
+
 def fill_polygons(
     raster: np.ndarray, grid: WorldGrid, polygons: Iterable[np.ndarray], value: int = 1, op: str = "or"
 ) -> None:
     """Fill polygons (each an (N, >=2) ring, world coordinates) into ``raster`` (ny, nx) in place.
 
-    A cell is inside when its centre is (even-odd rule). ``op``: "or" sets the bits of ``value``,
-    "clear" clears them, "set" assigns ``value``. Long thin lane strips should come in as
-    per-segment quads, not as one ring, so that each polygon's bounding box stays small.
+    A cell is inside when its centre is (even-odd rule, as :func:`polygon_cells`). ``op``: "or" sets
+    the bits of ``value``, "clear" clears them, "set" assigns ``value``; rings are applied in order.
     """
     if op not in ("or", "clear", "set"):
         raise ValueError(f"unknown op {op!r}")
-    value = raster.dtype.type(value)
-    for ring in polygons:
-        cells = polygon_cells(grid, ring)
-        if cells is None:
-            continue
-        r0, c0, mask = cells
-        target = raster[r0 : r0 + mask.shape[0], c0 : c0 + mask.shape[1]]
-        if op == "or":
-            target[mask] |= value
-        elif op == "clear":
-            target[mask] &= ~value
-        else:
-            target[mask] = value
+    _run_rings(raster, grid, polygons, value, op)
 
 
 def any_set(raster: np.ndarray, grid: WorldGrid, ring: np.ndarray, bits: int) -> bool:
     """Whether any cell inside ``ring`` has one of ``bits`` set (cells beyond the grid count as free)."""
-    cells = polygon_cells(grid, ring)
-    if cells is None:
-        return False
-    r0, c0, mask = cells
-    window = raster[r0 : r0 + mask.shape[0], c0 : c0 + mask.shape[1]]
-    return bool(np.any(window[mask] & bits))
+    return _run_rings(raster, grid, [ring], bits, "any")

@@ -8,7 +8,7 @@ from simlidar.world.polygons import (
     signed_area,
     triangulate_polygon,
 )
-from simlidar.world.rasterize import WorldGrid, fill_polygons, polygon_cells
+from simlidar.world.rasterize import WorldGrid, any_set, fill_polygons, polygon_cells
 
 
 def _triangle_areas(xy, tris):
@@ -92,3 +92,46 @@ def test_fill_polygons_even_odd_concave():
     centres = np.stack(np.meshgrid((np.arange(10) + 0.5) * 0.5, (np.arange(8) + 0.5) * 0.5), axis=-1).reshape(-1, 2)
     expected = points_in_polygon(centres, L_SHAPE).reshape(8, 10)
     np.testing.assert_array_equal(raster.astype(bool), expected)
+
+
+def _reference_fill(raster, grid, rings, value, op):
+    """fill_polygons written plainly over polygon_cells, ring by ring: the slow reference."""
+    for ring in rings:
+        cells = polygon_cells(grid, ring)
+        if cells is None:
+            continue
+        r0, c0, mask = cells
+        target = raster[r0 : r0 + mask.shape[0], c0 : c0 + mask.shape[1]]
+        if op == "or":
+            target[mask] |= value
+        elif op == "clear":
+            target[mask] &= ~np.uint8(value)
+        else:
+            target[mask] = value
+
+
+@pytest.mark.parametrize("op", ["or", "clear", "set"])
+def test_compiled_fill_sets_exactly_the_reference_cells(op):
+    rng = np.random.default_rng(5)
+    grid = WorldGrid((-3.3, -2.1), 0.25, (90, 110))  # rings also reach past its edges
+    rings = []
+    for _ in range(60):
+        n = int(rng.integers(3, 12))
+        centre = rng.uniform([-5, -5], [30, 22])
+        angles = np.sort(rng.uniform(0, 2 * np.pi, n))
+        radius = rng.uniform(0.05, 6.0, n)
+        ring = centre + np.column_stack([np.cos(angles), np.sin(angles)]) * radius[:, None]
+        rings.append(ring if rng.random() < 0.7 else rng.permutation(ring))  # some self-intersecting
+    rings.append(np.array([[1.0, 1.0], [2.0, 2.0]]))  # too few points: skipped by both
+    start = rng.integers(0, 256, grid.shape).astype(np.uint8)
+    want, got = start.copy(), start.copy()
+    _reference_fill(want, grid, rings, 6, op)
+    fill_polygons(got, grid, rings, 6, op=op)
+    assert np.array_equal(got, want)
+    for ring in rings:
+        cells = polygon_cells(grid, ring)
+        inside = False
+        if cells is not None:
+            r0, c0, mask = cells
+            inside = bool(np.any(start[r0 : r0 + mask.shape[0], c0 : c0 + mask.shape[1]][mask] & 4))
+        assert any_set(start, grid, ring, 4) == inside
