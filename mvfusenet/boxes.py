@@ -10,20 +10,11 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["bev_box_corners", "box_iou_bev", "nms_rotated", "paired_iou_bev"]
+from simlidar.geometry import bev_box_corners
+
+__all__ = ["box_iou_bev", "nms_rotated", "paired_iou_bev"]
 
 _EPS = 1e-9
-
-
-def bev_box_corners(boxes: np.ndarray) -> np.ndarray:
-    """Corners (N, 4, 2) of boxes (N, 5), counter-clockwise from front-left (as simlidar.geometry)."""
-    boxes = np.asarray(boxes, dtype=np.float64).reshape(-1, 5)
-    sx = np.array([0.5, -0.5, -0.5, 0.5])
-    sy = np.array([0.5, 0.5, -0.5, -0.5])
-    lx = sx[None, :] * boxes[:, 2:3]
-    ly = sy[None, :] * boxes[:, 3:4]
-    c, s = np.cos(boxes[:, 4:5]), np.sin(boxes[:, 4:5])
-    return np.stack([boxes[:, 0:1] + c * lx - s * ly, boxes[:, 1:2] + s * lx + c * ly], axis=-1)
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -21,7 +21,6 @@ __all__ = [
     "WarmStart",
     "load_checkpoint",
     "model_from",
-    "model_from_checkpoint",
     "resolve_checkpoint",
     "save_checkpoint",
     "warm_start",
@@ -85,10 +84,6 @@ def load_checkpoint(path: str | Path, map_location: str | torch.device = "cpu") 
         raise CheckpointError(f"{path}: its configuration does not load ({exc})") from None
     extra = {k: v for k, v in payload.items() if k not in ("format", "config", "state_dict", "step")}
     return Checkpoint(config, payload["state_dict"], int(payload["step"]), extra)
-
-
-def model_from_checkpoint(path: str | Path, map_location: str | torch.device = "cpu") -> MVFuseNet:
-    return model_from(load_checkpoint(path, map_location), path).to(map_location)
 
 
 def model_from(ckpt: Checkpoint, path: str | Path = "checkpoint") -> MVFuseNet:

@@ -4,9 +4,10 @@ engine can run them on several threads (they release the GIL).
 Why compiled: a 64 x 2048 sweep is 131k rays, and the work around the ray cast (rays at
 their firing times, attribute look-ups, effects, outputs, rays in actors' frames) is some
 forty array passes in numpy; on two cores that alone costs more than Embree's cast. Fused
-into single passes it costs a fraction. Each kernel has a plain numpy counterpart that the
-tests hold it to (``tests/simlidar/test_kernels.py``); the effects follow
-``simlidar.sensor.effects`` exactly.
+into single passes it costs a fraction. The tests hold the kernels to plain references: the
+effects to ``simlidar.sensor.effects`` exactly (``tests/simlidar/sensor/test_effects.py``), the
+whole sweep to a brute-force rebuild of the scene at each firing time and to analytic scenes
+(``tests/simlidar/test_lidar.py``).
 
 Arithmetic is float64 inside, float32 in and out; no fastmath, so results are reproducible.
 """

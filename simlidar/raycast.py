@@ -2,7 +2,7 @@
 
 The engine keeps one BVH per mesh, each built once: the static world (in coordinates relative
 to its own middle) and each actor asset (in its own frame), cast with rays transformed into each
-actor's frame ("instancing by ray transform", DESIGN.md). The casts run in compiled loops that
+actor's frame ("instancing by ray transform": docs/lidar.md). The casts run in compiled loops that
 call Embree directly (``simlidar.embree``) and release the GIL, so a ray batch runs on several
 threads, one job each.
 """

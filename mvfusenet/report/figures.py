@@ -14,9 +14,9 @@ from pathlib import Path
 import numpy as np
 
 from simlidar.classes import Semantic
+from simlidar.geometry import bev_box_corners
 from simlidar.io import atomic_write
 
-from ..boxes import bev_box_corners
 from ..detections import FrameDetections, GroundTruth
 
 __all__ = ["DETECTION_COLOURS", "GT_COLOUR", "plot_bev_frame", "plot_learning_curves"]

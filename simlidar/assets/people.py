@@ -42,7 +42,6 @@ __all__ = [
     "pedestrian_variant_count",
     "riding_skeleton",
     "stride_amplitude",
-    "walking_phase",
     "walking_skeleton",
 ]
 
@@ -173,11 +172,6 @@ def gait_cycle_length(length: float, height: float) -> float:
     """
     s = stride_amplitude(length, height)
     return 4.0 * s if s > 0.02 * height else 0.8 * height
-
-
-def walking_phase(distance: float, cycle: float) -> int:
-    """The walking phase (1..8) after ``distance`` metres with a gait cycle of ``cycle`` metres."""
-    return 1 + math.floor(distance / cycle * WALK_PHASES) % WALK_PHASES
 
 
 def head_top_offset(helmet: bool = False) -> float:

@@ -1,7 +1,7 @@
 """Geometry core: SE(3) poses, oriented boxes and their BEV overlap, SUMO's position convention."""
 
 from .boxes import BOX_DIM, bev_corners, box_corners, box_poses, points_in_boxes, transform_boxes, wrap_angle
-from .overlap import BEV_DIM, bev_boxes, bev_boxes_overlap, bev_pairs_overlap
+from .overlap import BEV_DIM, bev_box_corners, bev_boxes, bev_boxes_overlap, bev_pairs_overlap
 from .poses import (
     compose,
     interpolate,
@@ -21,6 +21,7 @@ from .sumo import center_to_sumo, heading_from_sumo_angle, sumo_angle_from_headi
 __all__ = [
     "BEV_DIM",
     "BOX_DIM",
+    "bev_box_corners",
     "bev_boxes",
     "bev_boxes_overlap",
     "bev_corners",

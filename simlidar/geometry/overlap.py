@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .boxes import BOX_DIM
+from .boxes import BOX_DIM, box_corners
 
-__all__ = ["BEV_DIM", "bev_boxes", "bev_boxes_overlap", "bev_pairs_overlap"]
+__all__ = ["BEV_DIM", "bev_box_corners", "bev_boxes", "bev_boxes_overlap", "bev_pairs_overlap"]
 
 BEV_DIM = 5
 
@@ -29,6 +29,15 @@ def bev_boxes(boxes: np.ndarray) -> np.ndarray:
     if boxes.ndim == 0 or boxes.shape[-1] != BOX_DIM:
         raise ValueError(f"boxes must have a last dimension of {BOX_DIM}, got shape {boxes.shape}")
     return boxes[..., [0, 1, 3, 4, 6]]
+
+
+def bev_box_corners(boxes: np.ndarray) -> np.ndarray:
+    """Corners (..., 4, 2) of BEV boxes (..., 5), counter-clockwise from front-left: the footprint
+    corners of :func:`~simlidar.geometry.box_corners`, which is the one definition of a box's corners."""
+    b = _check(boxes, "boxes")
+    flat = np.zeros((*b.shape[:-1], BOX_DIM))
+    flat[..., [0, 1, 3, 4, 6]] = b
+    return box_corners(flat)[..., :4, :2]
 
 
 def bev_pairs_overlap(a: np.ndarray, b: np.ndarray) -> np.ndarray:

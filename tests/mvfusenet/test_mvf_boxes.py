@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from mvfusenet.boxes import bev_box_corners, box_iou_bev, nms_rotated, paired_iou_bev
-from simlidar.geometry import bev_corners
+from mvfusenet.boxes import box_iou_bev, nms_rotated, paired_iou_bev
+from simlidar.geometry import bev_box_corners, bev_corners
 
 
 def iou(a, b):

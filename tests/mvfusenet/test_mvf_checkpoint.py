@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import torch
 
-from mvfusenet.checkpoint import load_checkpoint, model_from_checkpoint, save_checkpoint, warm_start
+from mvfusenet.checkpoint import load_checkpoint, model_from, save_checkpoint, warm_start
 from mvfusenet.config import get_config
 from mvfusenet.data import synthetic_inputs, synthetic_queries, uniform_elevation
 from mvfusenet.model import MVFuseNet
@@ -21,7 +21,7 @@ def test_round_trip(tmp_path):
     torch.load(path, weights_only=True)  # plain tensors and numbers only
     ckpt = load_checkpoint(path)
     assert ckpt.step == 12 and ckpt.config == model.config
-    again = model_from_checkpoint(path).eval()
+    again = model_from(ckpt, path).eval()
     torch.testing.assert_close(again.elevation, model.elevation)
     inputs, queries = synthetic_inputs(TINY, 1), synthetic_queries(TINY, 1, (2, 1, 1))
     with torch.no_grad():
