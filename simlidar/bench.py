@@ -14,9 +14,8 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-import trimesh
 
-from .classes import Semantic
+from .assets import make_asset
 from .geometry import pose_from_xyz_yaw
 from .lidar import ActorPoses, SpinningLidar
 from .mesh import LabelledMesh
@@ -54,14 +53,7 @@ class BenchResult:
 
 def _actor_asset() -> LabelledMesh:
     """A car-sized body of about 1,000 triangles."""
-    try:
-        from .assets import make_asset
-
-        return make_asset("car", 4.6, 1.9, 1.5).mesh
-    except ImportError:  # the asset builders are optional to the benchmark
-        body = trimesh.creation.icosphere(subdivisions=3)
-        body.apply_scale((2.3, 0.95, 0.75))
-        return LabelledMesh.from_trimesh(body, Semantic.VEHICLE, 0.4)
+    return make_asset("car", 4.6, 1.9, 1.5).mesh
 
 
 def _street_traffic(rng: np.random.Generator, count: int, around: np.ndarray):

@@ -15,6 +15,8 @@ import json
 import sys
 from pathlib import Path
 
+from simlidar.io import atomic_write
+
 __all__ = ["register"]
 
 
@@ -30,8 +32,6 @@ def _output(path: str | None, flag: str) -> Path | None:
 
 
 def _write_json(path: Path, payload: dict) -> None:
-    from simlidar.io import atomic_write
-
     with atomic_write(path) as f:
         f.write((json.dumps(payload, indent=2) + "\n").encode())
 

@@ -7,6 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
+from simlidar.io import atomic_write
+
 from ..evaluation.results import markdown_table
 
 __all__ = ["study_markdown", "study_plot"]
@@ -37,8 +39,6 @@ def study_plot(rows: Sequence, out: str | Path, title: str) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    from simlidar.io import atomic_write
 
     if not rows:
         return

@@ -28,6 +28,7 @@ from .people import (
     pedestrian_variant_count,
 )
 from .primitives import assemble
+from .store import AssetStore
 from .trucks import build_truck, truck_variant_count
 from .two_wheelers import (
     PEDAL_PHASES,
@@ -238,8 +239,6 @@ class AssetLibrary:
         self._lock = threading.Lock()
         self._store = None
         if cache_dir is not None:
-            from .store import AssetStore
-
             self._store = AssetStore(cache_dir)
 
     def get(self, kind: str, length: float, width: float, height: float, variant: int = 0, phase: int = 0) -> Asset:

@@ -10,7 +10,9 @@ from typing import Any
 
 import numpy as np
 
+from ..envs import DriveEnv
 from ..episode import CriterionResult, EpisodeTrace, evaluate_criteria
+from ..policies import Mission
 from ..scenario import GeneratedNetwork, Scenario
 
 __all__ = ["EpisodeResult", "mission_of", "run_episode", "run_scenario"]
@@ -39,8 +41,6 @@ class EpisodeResult:
 
 def mission_of(env) -> Any:
     """The :class:`~simlidar.policies.Mission` of a reset :class:`~simlidar.envs.DriveEnv`."""
-    from ..policies import Mission
-
     drive = env.unwrapped
     sc: Scenario = drive.scenario
     ego = sc.vtype(sc.ego.vtype)
@@ -107,8 +107,6 @@ def run_episode(env, policy, seed: int, keep_frames: bool = True) -> EpisodeResu
 
 def run_scenario(scenario: Scenario, policy, episodes: int, seed: int, **env_kwargs) -> list[EpisodeResult]:
     """``episodes`` episodes of ``scenario`` (seeds ``seed``, ``seed + 1``, ...) in one env."""
-    from ..envs import DriveEnv
-
     # a policy may ask for more of the observation (a model needs the points): ``policy.env_options``
     options = {"oracle_objects": True, **getattr(policy, "env_options", {}), **env_kwargs}
     env = DriveEnv(scenario, render_mode="rgb_array", **options)

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..dataset import validate
 from ..dataset.format import MANIFEST
 from ..generate import SEQUENCE_DONE, GenerationPlan, finish_dataset, prepare_output, run_sequence
 from ._common import THREADS, OutputFailed, Report, SequenceDone, encode_json, names, read_json
@@ -43,8 +44,6 @@ class LocalOutput:
             )
         manifest = finish_dataset(out, plan)
         if check:
-            from ..dataset import validate
-
             problems = list(validate(out))
             if problems:
                 # Not complete after all: a rerun is allowed again, and regenerates what the user removes.

@@ -22,6 +22,7 @@ import numpy as np
 from ..classes import Semantic
 from ..dataset import Dataset
 from ..geometry import invert, transform_boxes, transform_vectors, wrap_angle
+from ..world.areas import AreaBit
 from ._frames import ExportFrame, dataset_identity, frame_locations, map_types, read_frames
 from ._geometry import quaternions_from_rotations, yaw_quaternions
 from ._output import ExportResult, output_dir, write_json
@@ -143,8 +144,6 @@ def _visibility_tokens(visibility: np.ndarray) -> np.ndarray:
 def _semantic_prior(layers) -> np.ndarray:
     """(H, W) uint8 mask, 255 on drivable area, crossings and sidewalks; pixel (row, col) is global
     (col + 0.5, H - row - 0.5) * 0.1 m, as the devkit's MapMask reads it (origin at the bottom left)."""
-    from ..world.areas import AreaBit
-
     g = layers.grid
     ny, nx = layers.areas.shape
     x_max = g.origin[0] + nx * g.resolution + MAP_MARGIN

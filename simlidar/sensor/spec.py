@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from ..geometry import make_pose
+from .rangeimage import column_azimuths
 
 __all__ = [
     "LidarSpec",
@@ -131,8 +132,6 @@ class LidarSpec:
     @property
     def azimuth(self) -> np.ndarray:
         """(W,) azimuth of each column's centre (docs/conventions.md)."""
-        from .rangeimage import column_azimuths
-
         return column_azimuths(self.columns)
 
     def with_overrides(self, **changes) -> LidarSpec:
