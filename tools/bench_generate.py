@@ -3,6 +3,7 @@
     .venv/bin/python tools/bench_generate.py                                   # 1 vs 2 workers, urban-grid
     .venv/bin/python tools/bench_generate.py --scenario random-town --workers 2 --read
     .venv/bin/python tools/bench_generate.py --memory 10000                    # + RSS over a long run
+    .venv/bin/python tools/bench_generate.py --sensor os1-64 --lengths 100,600 --frames 1200   # per-sequence cost
 
 Prints one JSON object per measurement. Speed runs generate ``--frames`` frames of the embedded
 default scenario (or ``--scenario``, with ``--sensor`` in place of its own) into temporary
@@ -11,7 +12,10 @@ generated once before, so the world cache is warm and the figures are the steady
 sweeps, labels and compressed writes (``cold`` runs count building each sequence's world too).
 ``--read`` then reads the last dataset back on one core (every array of each frame's sweep and
 its labels). The memory run generates one long sequence with one worker and samples the
-process's resident set size.
+process's resident set size. ``--lengths A,B`` generates the same ``--frames`` as sequences of A and
+of B frames, each from a cold world cache (as a new user's run, or a held-out random town, meets it),
+with the largest of ``--workers`` (default 2), and prints the frames/s of each and their ratio:
+what starting a sequence costs.
 """
 
 from __future__ import annotations
@@ -81,6 +85,23 @@ def read_speed(path: Path, repeats: int = 2) -> dict:
     return {"measure": "read", "sensor": ds.sensor.name, "frames": len(ds), "frames_per_s": round(best, 1)}
 
 
+def lengths(scenario, text: str, frames: int, sizes: list[int], workers: int, sensor) -> dict:
+    rates = {}
+    for size in sizes:
+        plan = make_plan(scenario, text, frames=frames, frames_per_sequence=size, sensor=sensor)
+        with tempfile.TemporaryDirectory() as cache:
+            rates[size] = speed(plan, workers, Path(cache), measure="cold")["frames_per_s"]
+    return {
+        "measure": "sequence_lengths",
+        "scenario": scenario.name,
+        "sensor": plan.spec.name,
+        "workers": workers,
+        "frames": frames,
+        "frames_per_s": {str(k): v for k, v in rates.items()},
+        "ratio": round(rates[sizes[0]] / rates[sizes[-1]], 3),
+    }
+
+
 def memory(scenario, text: str, frames: int, cache: Path) -> dict:
     plan = make_plan(scenario, text, frames=frames, frames_per_sequence=frames)
     samples = []
@@ -116,9 +137,15 @@ def main() -> None:
     parser.add_argument("--workers", default="1,2", help="worker counts to time, comma-separated (default 1,2)")
     parser.add_argument("--read", action="store_true", help="read the last dataset back on one core")
     parser.add_argument("--memory", type=int, default=0, help="frames of the long memory run (0: skip)")
+    parser.add_argument("--lengths", default=None, help="A,B: frames/s with sequences of A against B frames, cold")
     args = parser.parse_args()
     scenario = scenarios.load(args.scenario)
     text = scenario.source.read_text()
+    if args.lengths:
+        sizes = [int(v) for v in args.lengths.split(",")]
+        workers = max(int(w) for w in args.workers.split(","))
+        print(json.dumps(lengths(scenario, text, args.frames, sizes, workers, args.sensor)), flush=True)
+        return
     plan = make_plan(
         scenario, text, frames=args.frames, frames_per_sequence=args.frames_per_sequence or args.frames // 2,
         sensor=args.sensor,
