@@ -86,6 +86,8 @@ def read_speed(path: Path, repeats: int = 2) -> dict:
 
 
 def lengths(scenario, text: str, frames: int, sizes: list[int], workers: int, sensor) -> dict:
+    with tempfile.TemporaryDirectory() as cache:  # compiles the kernels first (numba's cache), not timed
+        speed(make_plan(scenario, text, frames=5, frames_per_sequence=5, sensor=sensor), 1, Path(cache))
     rates = {}
     for size in sizes:
         plan = make_plan(scenario, text, frames=frames, frames_per_sequence=size, sensor=sensor)
