@@ -11,7 +11,7 @@ from enum import IntFlag
 import numpy as np
 
 from .network import LaneKind, LaneShape, RoadNetwork
-from .polygons import clean_ring, offset_polyline
+from .polygons import clean_ring
 from .rasterize import WorldGrid, fill_polygons
 
 __all__ = [
@@ -34,9 +34,8 @@ class AreaBit(IntFlag):
 
 
 def lane_edges(lane: LaneShape) -> tuple[np.ndarray, np.ndarray]:
-    """The lane's left and right edge polylines (N, 3), each half its width from the centre line."""
-    half = 0.5 * lane.width
-    return offset_polyline(lane.points, half), offset_polyline(lane.points, -half)
+    """The lane's left and right edge polylines (N, 3), each half its width from the centre line (read-only)."""
+    return lane.edges
 
 
 def lane_quads(lane: LaneShape) -> np.ndarray:

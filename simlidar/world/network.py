@@ -11,9 +11,12 @@ from __future__ import annotations
 import hashlib
 from dataclasses import dataclass
 from enum import IntEnum
+from functools import cached_property, lru_cache
 from pathlib import Path
 
 import numpy as np
+
+from .polygons import offset_polyline
 
 __all__ = ["LaneKind", "LaneShape", "NetworkError", "RoadNetwork", "RoadSide", "read_network"]
 
@@ -60,6 +63,16 @@ class LaneShape:
     points: np.ndarray
     width: float
     road_side: RoadSide = RoadSide.NONE
+
+    @cached_property
+    def edges(self) -> tuple[np.ndarray, np.ndarray]:
+        """The left and right edge polylines (N, 3), each half the width from the centre line (read-only:
+        computed once, then shared by the area rasters and the meshes that all start from them)."""
+        half = 0.5 * self.width
+        out = offset_polyline(self.points, half), offset_polyline(self.points, -half)
+        for edge in out:
+            edge.setflags(write=False)
+        return out
 
 
 @dataclass(frozen=True)
@@ -113,12 +126,16 @@ def read_network(path: str | Path) -> RoadNetwork:
     Raises ``FileNotFoundError`` when the file is missing and :class:`NetworkError` (a ``ValueError``)
     naming the file when it is not a readable SUMO network or holds no lanes.
     """
-    import sumolib  # heavy import (and it pulls in lxml); only the reader needs it
-
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"SUMO network file not found: {path}")
-    digest = file_sha256(path)
+    return _read_network(path, file_sha256(path))
+
+
+@lru_cache(maxsize=4)  # a sequence's world and its map layers read the same file: one parse, one set of lane edges
+def _read_network(path: Path, digest: str) -> RoadNetwork:
+    import sumolib  # heavy import (and it pulls in lxml); only the reader needs it
+
     try:
         net = sumolib.net.readNet(str(path), withInternal=True)
     except Exception as exc:  # sax, lxml and sumolib's own KeyErrors share no base class; all mean "bad file"
