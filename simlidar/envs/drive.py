@@ -118,9 +118,12 @@ class DriveEnv(gym.Env):
     **Seeding.** ``reset(seed=s)`` draws the episode seed from ``self.np_random``: SUMO's traffic, the
     ego's random route and every sensor effect follow it, so the same seed and actions give the same
     episode, observation for observation. ``reset(options={"episode_seed": s})`` gives the episode seed
-    itself: with the ego left to SUMO (meta actions, ``KEEP_LANE``), the episode of a scenario with seed
-    ``s`` sweeps, step for step, exactly the frames of the dataset sequence ``simlidar generate`` ran
-    with seed ``s`` (its manifest's ``sequences[i].seed``): both scan through :class:`simlidar.scan.Scanner`.
+    itself. Every sweep is made as a dataset's frame is (:class:`simlidar.scan.Scanner`); with
+    ``replay=True`` the env also reads every state of the warm-up, as ``simlidar generate`` does (track
+    ids count actors in order of appearance, walking phases the distance walked), so that with the ego
+    left to SUMO (meta actions, ``KEEP_LANE``) the episode of a scenario with seed ``s`` sweeps, step
+    for step, exactly the frames of the dataset sequence generated with seed ``s`` (its manifest's
+    ``sequences[i].seed``). Without it a reset skips reading the warm-up (a second on ``arterial``).
 
     **One simulation per process.** libsumo runs one SUMO per process: several ``DriveEnv`` may be
     made, but one episode runs at a time; resetting one ends the episode another was running, whose
@@ -146,6 +149,7 @@ class DriveEnv(gym.Env):
         reward: Reward = _REWARD,
         render_mode: str | None = None,
         ideal: bool = False,
+        replay: bool = False,
         threads: int = 1,
         cache_dir: str | Path | None = None,
     ) -> None:
@@ -161,7 +165,7 @@ class DriveEnv(gym.Env):
         self.time_limit_s = self.scenario.duration if time_limit_s is None else time_limit_s
         self.limits, self.weights = limits, reward
         self.render_mode = render_mode
-        self._world_args = {"threads": threads, "ideal": ideal, "cache_dir": cache_dir}
+        self._world_args = {"threads": threads, "ideal": ideal, "cache_dir": cache_dir, "replay": replay}
         self.world: ClosedLoopWorld | None = None
 
         self.sensor = spec = sensor_for(self.scenario)

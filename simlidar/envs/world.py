@@ -75,10 +75,17 @@ class ClosedLoopWorld:
     """Network, static world, map and LiDAR of ``scenario``; :meth:`begin` starts an episode."""
 
     def __init__(
-        self, scenario: Scenario, *, threads: int = 1, ideal: bool = False, cache_dir: str | Path | None = None
+        self,
+        scenario: Scenario,
+        *,
+        threads: int = 1,
+        ideal: bool = False,
+        cache_dir: str | Path | None = None,
+        replay: bool = False,
     ) -> None:
         self.scenario = scenario
         self.ideal = ideal
+        self.replay = replay
         self._tmp = Path(tempfile.mkdtemp(prefix="simlidar-env-"))
         try:
             self.network, mesh, self.map = _static_parts(scenario.network, scenario.seed, cache_dir)
@@ -113,9 +120,13 @@ class ClosedLoopWorld:
         self.sim = TrafficSim(self.inputs)
         _running, self.preempted = self, False
         self.scanner.begin(seed, self.inputs.warmup)
-        # Every state from the start, as a dataset's sequence reads them (walking phases count from an
-        # actor's first state), up to the first frame's step with the ego on the road.
+        # With replay, every state from the start, as a dataset's sequence reads them (track ids number
+        # actors in order of appearance, walking phases count from an actor's first state); else SUMO
+        # runs through the warm-up unread. Then states up to the first frame's step with the ego on the road.
         first = first_frame_step(self.inputs.warmup)
+        if not self.replay:
+            self.sim.advance_to(self.inputs.warmup)
+            self.scanner.push(self.sim.state())
         while True:
             state = self.sim.step()
             scanned = self.scanner.push(state)

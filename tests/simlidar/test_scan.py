@@ -31,7 +31,7 @@ def replayed(tmp_path_factory, tiny_scenario, world_cache):
 def test_env_episode_sweeps_the_datasets_bytes(replayed, world_cache):
     ds, scenario = replayed
     assert len(ds) == FRAMES
-    env = DriveEnv(scenario, action="meta", points=True, oracle_points=True, cache_dir=world_cache)
+    env = DriveEnv(scenario, action="meta", points=True, oracle_points=True, replay=True, cache_dir=world_cache)
     try:
         obs, _ = env.reset(options={"episode_seed": scenario.seed})
         for k in range(FRAMES):
