@@ -12,11 +12,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .dataset.format import FUTURE_STEPS, PAST_STEPS
 from .geometry import invert, transform_boxes, transform_points
+from .schema import FUTURE_STEPS, PAST_STEPS, FrameLabels
 from .traffic import TrafficState
 
-__all__ = ["FrameLabels", "StateWindow", "TrackRegistry", "frame_labels"]
+__all__ = ["StateWindow", "TrackRegistry", "frame_labels"]
 
 
 class TrackRegistry:
@@ -106,32 +106,6 @@ class StateWindow:
         return self._entries[i][1] if 0 <= i < len(self._entries) else None
 
 
-@dataclass(frozen=True, eq=False)
-class FrameLabels:
-    """The labelled actors of one frame (N of them), in the sensor frame at the sweep's end.
-
-    boxes (N, 7) float64; classes (N,) uint8 Semantic; types (N,) str (vType); track_ids (N,)
-    int32; actor_ids (N,) str (SUMO ids); velocities (N, 3) float32; num_points (N,) int32;
-    future (N, 30, 2) float32 centre x, y at +0.1..+3.0 s with future_valid (N, 30);
-    past (N, 5, 2) at -0.5..-0.1 s with past_valid (N, 5).
-    """
-
-    boxes: np.ndarray
-    classes: np.ndarray
-    types: np.ndarray
-    track_ids: np.ndarray
-    actor_ids: np.ndarray
-    velocities: np.ndarray
-    num_points: np.ndarray
-    future: np.ndarray
-    future_valid: np.ndarray
-    past: np.ndarray
-    past_valid: np.ndarray
-
-    def arrays(self) -> dict[str, np.ndarray]:
-        return {k: getattr(self, k) for k in self.__dataclass_fields__}
-
-
 def frame_labels(
     window: StateWindow,
     step: int,
@@ -140,7 +114,7 @@ def frame_labels(
     sizes: np.ndarray,
     instance: np.ndarray,
 ) -> FrameLabels:
-    """Labels of the frame at step ``step``.
+    """Labels of the frame at step ``step`` (the schema's FrameLabels, in its dtypes).
 
     sensor_pose: (4, 4) sensor -> world at the frame's time.
     roi:         side of the square region of interest, centred on the sensor, axis-aligned in

@@ -32,6 +32,7 @@ from ._memory import keep_freed_memory
 from .geometry import invert, rotation_log
 from .mesh import LabelledMesh
 from .raycast import RayCaster, _pool
+from .schema import SWEEP
 from .sensor.effects import NEAR_FIELD_RANGE, Effects, detection_threshold
 from .sensor.spec import LidarSpec
 from .sweep import Sweep, beam_directions, firing_fractions
@@ -428,7 +429,7 @@ class _Buffers:
 
 @dataclass(frozen=True, eq=False)
 class _Outputs:
-    """The arrays a sweep hands out (fresh each sweep)."""
+    """The arrays a sweep hands out (fresh each sweep): the schema's sweep arrays, n = H x W pixels flat."""
 
     range: np.ndarray
     intensity: np.ndarray
@@ -440,12 +441,6 @@ class _Outputs:
 
     @classmethod
     def allocate(cls, n: int) -> _Outputs:
-        return cls(
-            range=np.empty(n, np.float32),
-            intensity=np.empty(n, np.float32),
-            xyz=np.empty((n, 3), np.float32),
-            valid=np.empty(n, bool),
-            label=np.empty(n, np.uint8),
-            instance=np.empty(n, np.int32),
-            velocity=np.empty((n, 3), np.float32),
-        )
+        # dtypes and trailing axes from simlidar.schema; a sweep array added there fails here until the
+        # engine makes it (a TypeError naming it)
+        return cls(**{a.name: np.empty((n, *a.shape[2:]), a.dtype) for a in SWEEP})
