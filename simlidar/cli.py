@@ -163,28 +163,28 @@ def _cmd_validate(args: argparse.Namespace) -> None:
 def _cmd_upgrade(args: argparse.Namespace) -> None:
     from tqdm import tqdm
 
-    from .dataset import DatasetError, open_dataset
+    from . import dataset
     from .dataset.upgrade import AlreadyCurrent, upgrade_dataset
 
     try:
-        frames = len(open_dataset(args.dir))
+        frames = len(dataset.open(args.dir))
         with tqdm(total=frames, unit="frame", desc=f"upgrade {args.dir}", disable=args.quiet) as bar:
             manifest = upgrade_dataset(args.dir, args.out, progress=bar.update)
     except AlreadyCurrent as exc:
         print(exc)
         return
-    except DatasetError as exc:
+    except dataset.DatasetError as exc:
         raise UsageError(str(exc)) from None
     where = args.out or args.dir
     print(f"{where}: {sum(manifest['frames_written'])} frames, format v{manifest['version']}")
 
 
 def _open_dataset(path: str):
-    from .dataset import DatasetError, open_dataset
+    from . import dataset
 
     try:
-        return open_dataset(path)
-    except DatasetError as exc:
+        return dataset.open(path)
+    except dataset.DatasetError as exc:
         raise UsageError(str(exc)) from None
 
 

@@ -3,22 +3,38 @@
 ds = simlidar.dataset.open("out/")      # a Sequence of Frame
 frame = ds[0]
 frame.sweep.xyz, frame.boxes, frame.future, frame.map.rasterize(frame.ego_pose, 100.0, 0.25)
+
+The frame schema (simlidar.schema) is re-exported here: what reads datasets (mvfusenet) takes it from
+simlidar.dataset alone.
 """
 
-from .format import FORMAT_VERSION, FRAME_ARRAYS
-from .reader import Dataset, DatasetError, Frame, open_dataset
-from .validate import Problem, validate
+from pathlib import Path
 
-open = open_dataset  # `simlidar.dataset.open(path)` is the documented way in (shadows the builtin here only)
+from ..schema import FUTURE_STEPS, LABEL_NAMES, PAST_STEPS, SWEEP_NAMES, FrameArray, FrameLabels, LabelAccess, spec
+from .format import FORMAT_VERSION, FRAME_ARRAYS
+from .reader import Dataset, DatasetError, Frame
+from .validate import Problem, validate
 
 __all__ = [
     "FORMAT_VERSION",
     "FRAME_ARRAYS",
+    "FUTURE_STEPS",
+    "LABEL_NAMES",
+    "PAST_STEPS",
+    "SWEEP_NAMES",
     "Dataset",
     "DatasetError",
     "Frame",
+    "FrameArray",
+    "FrameLabels",
+    "LabelAccess",
     "Problem",
     "open",
-    "open_dataset",
+    "spec",
     "validate",
 ]
+
+
+def open(path: str | Path) -> Dataset:  # the documented way in; shadows the builtin in this module only
+    """Open a dataset directory written by ``simlidar generate`` (a ``Dataset``: a Sequence of ``Frame``)."""
+    return Dataset(path)

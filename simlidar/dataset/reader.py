@@ -7,54 +7,70 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from pathlib import Path
 
 import numpy as np
 
+from ..schema import LABEL_NAMES, READER_ARRAYS, SWEEP_NAMES, FrameArray, FrameLabels, LabelAccess, frame_size, spec
 from ..sensor import LidarSpec
 from ..sweep import Sweep, firing_fractions
-from .format import (
-    DERIVED_FROM,
-    FORMAT_NAME,
-    FRAME_ARRAYS,
-    MANIFEST,
-    READABLE_VERSIONS,
-    frame_member,
-    sequence_dir,
-    shard_name,
-)
+from .format import FORMAT_NAME, MANIFEST, READABLE_VERSIONS, frame_member, sequence_dir, shard_name
 from .npzfile import NpzReader
 from .points import beam_geometry, decode_points
 from .shardfile import ShardReader
 
-__all__ = ["LABEL_ARRAYS", "Dataset", "DatasetError", "Frame", "FrameLabels", "open_dataset", "v2_frame_arrays"]
+__all__ = ["DERIVATIONS", "Dataset", "DatasetError", "Frame", "frame_arrays", "stored_names"]
 
-# What ``Dataset.labels`` reads: everything of a frame but its range image.
-LABEL_ARRAYS: tuple[str, ...] = (
-    "timestamp", "ego_pose", "boxes", "classes", "track_ids", "velocities", "num_points",
-    "future", "future_valid", "past", "past_valid",
-)  # fmt: skip
+Beams = tuple[np.ndarray, np.ndarray]  # points.beam_geometry(sensor): (H, W, 3) directions, (H, W) firing fractions
+
+# How each array some version derives is computed from what it stores (the schema says which version
+# derives which array from which): v2 stores no valid (range > 0) and the points as codes.
+DERIVATIONS: dict[str, Callable[[dict[str, np.ndarray], Beams], np.ndarray]] = {
+    "xyz": lambda a, beams: decode_points(a["points"], a["range"], *beams, a["sensor_motion"]),
+    "valid": lambda a, beams: a["range"] > 0,
+}
+_READ_NAMES = tuple(a.name for a in READER_ARRAYS)
+_LABELS_READ = ("timestamp", "ego_pose", *LABEL_NAMES)  # what Dataset.labels reads: no per-pixel array
 
 
-def _v2_stored_names(names) -> list[str]:
-    """The arrays a v2 shard must give for frame arrays ``names`` (``valid`` and ``xyz`` are derived)."""
-    return sorted({n for name in names for n in DERIVED_FROM.get(name, (name,))})
+def stored_names(specs: Sequence[FrameArray], version: int) -> list[str]:
+    """The arrays a format-``version`` shard must give for frame arrays ``specs``, sorted.
 
-
-def v2_frame_arrays(stored: dict[str, np.ndarray], names, beams: tuple[np.ndarray, np.ndarray]) -> dict:
-    """Frame arrays ``names`` from a v2 shard's ``stored`` arrays (``_v2_stored_names(names)`` of them).
-
-    beams: ``points.beam_geometry(sensor)``, for decoding the points.
+    A stored array is read as it is, a derived one from its sources; an absent one is zeros, which
+    needs N when it has an N axis: the first label array the version stores gives it.
     """
-    a = dict(stored)
-    if "xyz" in names:
-        a["xyz"] = decode_points(a["points"], a["range"], *beams, a["sensor_motion"])
-    if "valid" in names:
-        a["valid"] = a["range"] > 0
-    return {name: a[name] for name in names}
+    out: set[str] = set()
+    for s in specs:
+        rule = s.storage_in(version)
+        if rule.kind == "stored":
+            out.add(s.name)
+        elif rule.kind == "derived":
+            out.update(rule.sources)
+        elif "N" in s.shape:
+            out.add(next(name for name in LABEL_NAMES if spec(name).storage_in(version).kind == "stored"))
+    return sorted(out)
+
+
+def frame_arrays(stored: dict[str, np.ndarray], specs: Sequence[FrameArray], version: int, beams: Beams) -> dict:
+    """Frame arrays ``specs`` (by name, in that order) from a format-``version`` shard's ``stored`` arrays
+    (``stored_names(specs, version)`` of them): derived ones computed (``DERIVATIONS``), absent ones zeros.
+
+    beams: ``points.beam_geometry(sensor)``, for decoding the points and for H x W.
+    """
+    h, w = beams[1].shape
+    out = {}
+    for s in specs:
+        rule = s.storage_in(version)
+        if rule.kind == "stored":
+            out[s.name] = stored[s.name]
+        elif rule.kind == "derived":
+            out[s.name] = DERIVATIONS[s.name](stored, beams)
+        else:
+            out[s.name] = s.zeros(h, w, frame_size(stored))
+    return out
 
 
 class DatasetError(ValueError):
@@ -62,64 +78,28 @@ class DatasetError(ValueError):
 
 
 @dataclass(frozen=True, eq=False)
-class Frame:
+class Frame(LabelAccess):
     """One labelled frame. Everything is in the sensor frame at the sweep's end (``ego_pose``).
 
     sweep:        the range image and its per-point ground truth (a simlidar.sweep.Sweep, as the
-                  engine made it; ``sweep.time`` is recomputed from the timestamp).
-    ego_pose:     (4, 4) sensor -> world; timestamp: s from the scenario's start.
-    boxes:        (N, 7) [x, y, z, l, w, h, yaw]; classes (N,) Semantic ids; types (N,) fine
-                  types; track_ids (N,); actor_ids (N,) SUMO ids; velocities (N, 3) m/s;
-                  num_points (N,) LiDAR returns on each actor.
-    future:       (N, 30, 2) centre x, y at +0.1 ... +3.0 s; future_valid (N, 30).
-    past:         (N, 5, 2) centre x, y at -0.5 ... -0.1 s; past_valid (N, 5).
+                  engine made it; ``sweep.time`` is recomputed from the timestamp). None in the
+                  frames ``Dataset.labels`` gives.
+    ego_pose:     (4, 4) float64 sensor -> world; timestamp: s from the scenario's start.
+    labels:       the frame's per-actor labels (a FrameLabels, whose docstring lists them: boxes,
+                  classes, track_ids, future, ...), each also an attribute of the frame:
+                  ``frame.boxes`` is ``frame.labels.boxes``; ``len(frame)`` is N.
     map:          the sequence's HD-map layers: ``map.rasterize(pose, size_m, resolution_m)``
                   (pose: grid centre -> world, e.g. ``ego_pose``) and ``map.layers``.
     sequence:     index of the frame's sequence; index_in_sequence: its place there.
     """
 
-    sweep: Sweep
+    sweep: Sweep | None
     ego_pose: np.ndarray
     timestamp: float
-    boxes: np.ndarray
-    classes: np.ndarray
-    types: np.ndarray
-    track_ids: np.ndarray
-    actor_ids: np.ndarray
-    velocities: np.ndarray
-    num_points: np.ndarray
-    future: np.ndarray
-    future_valid: np.ndarray
-    past: np.ndarray
-    past_valid: np.ndarray
+    labels: FrameLabels
     map: object
     sequence: int
     index_in_sequence: int
-
-    def __len__(self) -> int:
-        return len(self.boxes)
-
-
-@dataclass(frozen=True, eq=False)
-class FrameLabels:
-    """A frame's labels without its sweep (``Dataset.labels``): the fields of ``Frame`` of the same names."""
-
-    timestamp: float
-    ego_pose: np.ndarray
-    boxes: np.ndarray
-    classes: np.ndarray
-    track_ids: np.ndarray
-    velocities: np.ndarray
-    num_points: np.ndarray
-    future: np.ndarray
-    future_valid: np.ndarray
-    past: np.ndarray
-    past_valid: np.ndarray
-    sequence: int
-    index_in_sequence: int
-
-    def __len__(self) -> int:
-        return len(self.boxes)
 
 
 @dataclass(frozen=True)
@@ -251,10 +231,14 @@ class Dataset(Sequence[Frame]):
 
     def _read(self, loc: _Location, names) -> dict[str, np.ndarray]:
         data = self._shard(loc.sequence, loc.shard)
+        specs = [spec(name) for name in names]
+        want = stored_names(specs, self.version)
         try:
             if self.version == 1:
-                return {name: data[frame_member(loc.slot, name)] for name in names}
-            return v2_frame_arrays(data.read(loc.slot, _v2_stored_names(names)), names, self.beams)
+                stored = {name: data[frame_member(loc.slot, name)] for name in want}
+            else:
+                stored = data.read(loc.slot, want)
+            return frame_arrays(stored, specs, self.version, self.beams)
         except KeyError as exc:
             raise DatasetError(f"{self._shard_path(loc.sequence, loc.shard)}: missing {exc}") from None
         except Exception as exc:  # zlib, CRC, Blosc2 or header errors of a damaged member
@@ -264,55 +248,38 @@ class Dataset(Sequence[Frame]):
 
     def read(self, index: int, names) -> dict[str, np.ndarray]:
         """Some arrays of one frame by their format names (``FRAME_ARRAYS``), decompressing only those."""
-        known = {spec.name for spec in FRAME_ARRAYS}
-        unknown = [name for name in names if name not in known]
+        unknown = [name for name in names if name not in _READ_NAMES]
         if unknown:
-            raise ValueError(f"unknown frame arrays {unknown}; known: {sorted(known)}")
+            raise ValueError(f"unknown frame arrays {unknown}; known: {sorted(_READ_NAMES)}")
         return self._read(self._location(index), names)
 
-    def labels(self, index: int) -> FrameLabels:
-        """One frame's labels and pose without its sweep: a fraction of the cost of ``ds[index]``."""
+    def labels(self, index: int) -> Frame:
+        """One frame without its sweep (``sweep`` None; no per-pixel array is read): a fraction of the
+        cost of ``ds[index]``."""
         loc = self._location(index)
-        a = self._read(loc, LABEL_ARRAYS)
-        return FrameLabels(
-            timestamp=float(a.pop("timestamp")), sequence=loc.sequence, index_in_sequence=loc.index_in_sequence, **a
-        )
+        return self._frame(loc, self._read(loc, _LABELS_READ), None)
 
     def __getitem__(self, index):
         if isinstance(index, slice):
             return [self[i] for i in range(*index.indices(len(self)))]
         loc = self._location(index)
-        a = self._read(loc, [spec.name for spec in FRAME_ARRAYS])
-        timestamp = float(a["timestamp"])
+        a = self._read(loc, _READ_NAMES)
         sweep = Sweep(
-            range=a["range"],
-            intensity=a["intensity"],
-            xyz=a["xyz"],
-            valid=a["valid"],
-            label=a["label"],
-            instance=a["instance"],
-            velocity=a["velocity"],
+            **{name: a[name] for name in SWEEP_NAMES},
             elevation=self.sensor.elevation,
             azimuth=self.sensor.azimuth,
             pose=a["ego_pose"],
-            timestamp=timestamp,
+            timestamp=float(a["timestamp"]),
             time_offset=self._time_offset,
         )
+        return self._frame(loc, a, sweep)
+
+    def _frame(self, loc: _Location, a: dict[str, np.ndarray], sweep: Sweep | None) -> Frame:
         return Frame(
             sweep=sweep,
             ego_pose=a["ego_pose"],
-            timestamp=timestamp,
-            boxes=a["boxes"],
-            classes=a["classes"],
-            types=a["types"],
-            track_ids=a["track_ids"],
-            actor_ids=a["actor_ids"],
-            velocities=a["velocities"],
-            num_points=a["num_points"],
-            future=a["future"],
-            future_valid=a["future_valid"],
-            past=a["past"],
-            past_valid=a["past_valid"],
+            timestamp=float(a["timestamp"]),
+            labels=FrameLabels.from_arrays(a),
             map=self.map(loc.sequence),
             sequence=loc.sequence,
             index_in_sequence=loc.index_in_sequence,
@@ -321,8 +288,3 @@ class Dataset(Sequence[Frame]):
     def __iter__(self) -> Iterator[Frame]:
         for i in range(len(self)):
             yield self[i]
-
-
-def open_dataset(path: str | Path) -> Dataset:
-    """Open a dataset directory written by ``simlidar generate``."""
-    return Dataset(path)

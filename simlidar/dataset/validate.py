@@ -9,8 +9,9 @@ from pathlib import Path
 import numpy as np
 
 from ..io import sha256_file
+from ..schema import frame_size
 from .format import FRAME_ARRAYS, STORED_ARRAYS, frame_member, sequence_dir, shard_name
-from .reader import Dataset, DatasetError, v2_frame_arrays
+from .reader import Dataset, DatasetError, frame_arrays
 from .shardfile import ShardError, ShardReader
 
 __all__ = ["Problem", "validate"]
@@ -60,6 +61,7 @@ def validate(path: str | Path) -> Iterator[Problem]:
 def _check_shard(path: Path, count: int, dataset: Dataset, previous: float | None):
     """(problem or None, timestamp) per frame of one v1 shard."""
     h, w = dataset.sensor.shape
+    specs = STORED_ARRAYS[1]
     try:
         data = np.load(path, allow_pickle=False)
         names = set(data.files)
@@ -67,29 +69,30 @@ def _check_shard(path: Path, count: int, dataset: Dataset, previous: float | Non
         yield f"{path}: unreadable ({exc})", previous
         return
     with data:
-        expected = {frame_member(i, spec.name) for i in range(count) for spec in FRAME_ARRAYS}
+        expected = {frame_member(i, spec.name) for i in range(count) for spec in specs}
         for extra in sorted(names - expected)[:1]:
             yield f"{path}: unexpected member {extra}", previous
         for i in range(count):
-            missing = [spec.name for spec in FRAME_ARRAYS if frame_member(i, spec.name) not in names]
+            missing = [spec.name for spec in specs if frame_member(i, spec.name) not in names]
             if missing:
                 yield f"{path}: frame {i} lacks {', '.join(missing)}", previous
                 continue
             try:
-                arrays = {spec.name: data[frame_member(i, spec.name)] for spec in FRAME_ARRAYS}
+                stored = {spec.name: data[frame_member(i, spec.name)] for spec in specs}
             except Exception as exc:  # a damaged member: zlib, CRC or header errors
                 yield f"{path}: frame {i} is damaged ({exc})", previous
                 continue
-            if bad := _array_problems(path, i, arrays, FRAME_ARRAYS, h, w):
+            if bad := _array_problems(path, i, stored, specs, h, w):
                 yield bad, previous
                 continue
+            arrays = frame_arrays(stored, FRAME_ARRAYS, 1, dataset.beams)
             yield _frame_consistency(path, i, arrays, previous), float(arrays["timestamp"])
             previous = float(arrays["timestamp"])
 
 
 def _array_problems(path: Path, i: int, arrays: dict[str, np.ndarray], specs, h: int, w: int) -> str | None:
     """What is wrong with the shapes and dtypes of frame ``i``'s arrays, or None."""
-    n = len(arrays["boxes"]) if arrays["boxes"].ndim == 2 else -1
+    n = frame_size(arrays)
     bad = [f"{spec.name}: {why}" for spec in specs if (why := spec.check(arrays[spec.name], h, w, n))]
     return f"{path}: frame {i}: {'; '.join(bad)}" if bad else None
 
@@ -97,7 +100,7 @@ def _array_problems(path: Path, i: int, arrays: dict[str, np.ndarray], specs, h:
 def _check_shard_v2(path: Path, count: int, dataset: Dataset, previous: float | None):
     """(problem or None, timestamp) per frame of one v2 shard."""
     h, w = dataset.sensor.shape
-    specs = STORED_ARRAYS[2]
+    specs = STORED_ARRAYS[dataset.version]
     try:
         shard = ShardReader(path)
     except (OSError, ShardError) as exc:
@@ -125,7 +128,7 @@ def _check_shard_v2(path: Path, count: int, dataset: Dataset, previous: float | 
             if bad := _array_problems(path, i, stored, specs, h, w):
                 yield bad, previous
                 continue
-            arrays = v2_frame_arrays(stored, [spec.name for spec in FRAME_ARRAYS], dataset.beams)
+            arrays = frame_arrays(stored, FRAME_ARRAYS, dataset.version, dataset.beams)
             problem = _frame_consistency(path, i, arrays, previous) or _points_consistency(
                 path, i, arrays, u, stored["sensor_motion"], fitted="upgraded_from" in dataset.manifest
             )

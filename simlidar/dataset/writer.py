@@ -2,41 +2,79 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 
 from ..io import atomic_write
+from ..schema import BY_NAME, WRITER_ARRAYS, frame_size
 from ..sensor import LidarSpec
-from .points import beam_geometry, decode_points, encode_points
+from .format import FORMAT_VERSION, STORED_ARRAYS
+from .points import beam_geometry, encode_points
+from .reader import Beams, frame_arrays
 from .shardfile import ShardWriter
 
-__all__ = ["FrameShardWriter"]
+__all__ = ["ENCODINGS", "FrameShardWriter", "frame_problems"]
+
+# How each codec array of the schema is made from a frame's arrays.
+ENCODINGS: dict[str, Callable[[dict[str, np.ndarray], Beams], np.ndarray]] = {
+    "points": lambda a, beams: encode_points(a["xyz"], a["range"], *beams, a["sensor_motion"]),
+}
+_WRITTEN = {a.name: a for a in WRITER_ARRAYS}
+
+
+def frame_problems(arrays: dict[str, np.ndarray], h: int, w: int) -> list[str]:
+    """What keeps ``arrays`` from being a frame a writer takes (``schema.WRITER_ARRAYS``: every name
+    present, no other, each of its dtype and shape for H x W pixels and the frame's N actors), each
+    naming the array; [] for a good frame."""
+    missing = [name for name in _WRITTEN if name not in arrays]
+    unknown = sorted(name for name in arrays if name not in _WRITTEN)
+    out = [f"missing frame array {name!r}" for name in missing]
+    out += [
+        f"unknown frame array {name!r}" + (" (the writer makes it)" if name in BY_NAME else " (not in simlidar.schema)")
+        for name in unknown
+    ]
+    n = frame_size(arrays)
+    out += [
+        f"frame array {name!r}: {why}"
+        for name, spec in _WRITTEN.items()
+        if name in arrays and (why := spec.check(arrays[name], h, w, n))
+    ]
+    return out
 
 
 class FrameShardWriter:
     """A v2 shard being written: a temporary file renamed into place by :meth:`commit`.
 
-    Frames come as the reader gives them (``FRAME_ARRAYS``) plus ``sensor_motion``; they are stored
-    as ``STORED_ARRAYS[2]``: ``valid`` dropped (it is range > 0), ``xyz`` as points codes, checked
-    to decode to the same bits before they are written.
+    Frames come as ``schema.WRITER_ARRAYS`` (what the reader gives plus ``sensor_motion``); they are
+    stored as ``STORED_ARRAYS[2]``: what v2 derives dropped, its codecs made (``ENCODINGS``), and each
+    derived array checked to come back bit for bit before anything is written.
     """
 
     def __init__(self, path: Path, spec: LidarSpec):
         self._path = Path(path)
-        self._dirs, self._u = beam_geometry(spec)
+        self._shape = spec.shape
+        self._beams = beam_geometry(spec)
         self._ctx = atomic_write(self._path)
         self._shard = ShardWriter(self._ctx.__enter__())
 
     def add(self, arrays: dict[str, np.ndarray]) -> None:
-        stored = dict(arrays)
-        xyz, valid, rng, motion = stored.pop("xyz"), stored.pop("valid"), stored["range"], stored["sensor_motion"]
-        if not np.array_equal(valid, rng > 0):
-            raise ValueError(f"{self._path}: valid is not range > 0; v2 cannot store this sweep")
-        stored["points"] = encode_points(xyz, rng, self._dirs, self._u, motion)
-        back = decode_points(stored["points"], rng, self._dirs, self._u, motion)
-        if not np.array_equal(back.view(np.uint32), np.ascontiguousarray(xyz, np.float32).view(np.uint32)):
-            raise AssertionError(f"{self._path}: the points do not decode to themselves")
+        """Append one frame; a ValueError naming the array, with nothing written, for a frame that is not one."""
+        if problems := frame_problems(arrays, *self._shape):
+            raise ValueError(f"{self._path}: {'; '.join(problems)}")
+        a = {name: np.asarray(value) for name, value in arrays.items()}
+        stored = {}
+        for spec in STORED_ARRAYS[FORMAT_VERSION]:
+            stored[spec.name] = ENCODINGS[spec.name](a, self._beams) if spec.stage == "codec" else a[spec.name]
+        lost = [s for s in WRITER_ARRAYS if s.storage_in(FORMAT_VERSION).kind != "stored"]
+        back = frame_arrays(stored, lost, FORMAT_VERSION, self._beams)
+        for spec in lost:
+            if not _same_bits(back[spec.name], a[spec.name]):
+                raise ValueError(
+                    f"{self._path}: {spec.name} does not come back from what v{FORMAT_VERSION} stores "
+                    f"({spec.storage_in(FORMAT_VERSION)}); v{FORMAT_VERSION} cannot store this frame"
+                )
         self._shard.add_frame(stored)
 
     def commit(self) -> None:
@@ -49,3 +87,8 @@ class FrameShardWriter:
             self._ctx.__exit__(RuntimeError, RuntimeError("aborted"), None)
         except RuntimeError:
             pass
+
+
+def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
+    """The same dtype, shape and bytes (so -0.0 is not 0.0 and a NaN equals itself)."""
+    return a.dtype == b.dtype and a.shape == b.shape and np.ascontiguousarray(a).tobytes() == b.tobytes()

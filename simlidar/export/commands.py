@@ -14,7 +14,7 @@ _FORMATS = ("nuscenes", "kitti")  # as simlidar.export.FORMATS, kept here so `si
 def _cmd_export(args: argparse.Namespace) -> None:
     from tqdm import tqdm
 
-    from ..dataset import open_dataset
+    from .. import dataset as datasets
     from . import DEFAULT_VERSION, export_kitti, export_nuscenes
     from ._output import check_target
     from .nuscenes import check_version
@@ -24,7 +24,7 @@ def _cmd_export(args: argparse.Namespace) -> None:
     version = args.version or DEFAULT_VERSION
     if args.format == "nuscenes":
         check_version(version)
-    dataset = open_dataset(args.dir)  # a DatasetError (a ValueError) names the file
+    dataset = datasets.open(args.dir)  # a DatasetError (a ValueError) names the file
     out = Path(args.out)
     check_target(out, dataset.path, args.force)  # before any work; checked again when renaming into place
     with tqdm(total=len(dataset), unit="frame", desc=f"export {args.format}", disable=not sys.stderr.isatty()) as bar:

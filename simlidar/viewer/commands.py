@@ -29,7 +29,7 @@ def _check_display() -> None:
 
 
 def _cmd_view(args: argparse.Namespace) -> None:
-    from ..dataset import open_dataset
+    from .. import dataset as datasets
     from .stream import log_sequence, new_recording, require_rerun, saved_recording
 
     out = _check_save(args.save) if args.save is not None else None
@@ -39,7 +39,7 @@ def _cmd_view(args: argparse.Namespace) -> None:
         require_rerun()  # before the dataset is read: a missing extra is the first thing to hear of
     except ImportError as exc:
         raise RuntimeError(str(exc)) from None  # the CLI's one-line error (main catches RuntimeError)
-    dataset = open_dataset(args.dir)  # DatasetError (a ValueError) names the file
+    dataset = datasets.open(args.dir)  # DatasetError (a ValueError) names the file
     n = dataset.num_sequences
     if not 0 <= args.sequence < n:
         raise ValueError(f"--sequence {args.sequence} out of range: {args.dir} has {n} sequence(s) (0 .. {n - 1})")
