@@ -1,7 +1,8 @@
 """The frames an export needs, read through the reader API only (``simlidar.dataset``).
 
-One ``Dataset.read`` per frame decompresses exactly the arrays used (not the velocity image,
-the labels image or the trajectories), which is most of an export's time.
+One ``Dataset.read`` per frame decompresses the pose, every label array (a few hundred bytes) and
+just the sweep arrays used (not the range, velocity or labels images), which is most of an export's
+time.
 """
 
 from __future__ import annotations
@@ -13,21 +14,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..dataset import Dataset
+from ..dataset import LABEL_NAMES, Dataset, FrameLabels, LabelAccess
 from ._visibility import lidar_visibility
 
 __all__ = ["ExportFrame", "dataset_identity", "frame_locations", "map_types", "read_frames"]
 
-_ARRAYS = (
-    "timestamp", "ego_pose", "boxes", "classes", "types", "track_ids", "velocities", "num_points",
-    "xyz", "valid", "intensity", "instance",
-)  # fmt: skip
+# The pose, every label, and the sweep arrays the points and the visibility come from.
+_ARRAYS = ("timestamp", "ego_pose", *LABEL_NAMES, "xyz", "valid", "intensity", "instance")
 
 
 @dataclass(frozen=True, eq=False)
-class ExportFrame:
+class ExportFrame(LabelAccess):
     """One frame, reduced to what the writers use. Everything is in the sensor frame at the sweep's end.
 
+    labels: the frame's FrameLabels as the reader gives them, also as attributes (``frame.boxes``, ...).
     points (M, 3) float32, intensity (M,) float32 (as stored, ~0..1), ring (M,) int64: the valid returns
     in range-image order (row by row); ring is the row (0 = highest beam).
     visibility (N,): lidar_visibility of each box.
@@ -38,12 +38,7 @@ class ExportFrame:
     index_in_sequence: int
     timestamp: float
     ego_pose: np.ndarray
-    boxes: np.ndarray
-    classes: np.ndarray
-    types: np.ndarray
-    track_ids: np.ndarray
-    velocities: np.ndarray
-    num_points: np.ndarray
+    labels: FrameLabels
     points: np.ndarray
     intensity: np.ndarray
     ring: np.ndarray
@@ -79,24 +74,19 @@ def read_frames(dataset: Dataset, locations: Sequence[tuple[int, int, int]]) -> 
     for index, sequence, k in locations:
         a = dataset.read(index, _ARRAYS)
         valid = a["valid"]
-        boxes = np.asarray(a["boxes"], np.float64).reshape(-1, 7)
+        labels = FrameLabels.from_arrays(a)  # the schema's dtypes: boxes (N, 7) float64, types str, ...
         yield ExportFrame(
             index=index,
             sequence=sequence,
             index_in_sequence=k,
             timestamp=float(a["timestamp"]),
-            ego_pose=np.asarray(a["ego_pose"], np.float64),
-            boxes=boxes,
-            classes=a["classes"],
-            types=np.asarray(a["types"], dtype=str),
-            track_ids=a["track_ids"],
-            velocities=np.asarray(a["velocities"], np.float64).reshape(-1, 3),
-            num_points=a["num_points"],
+            ego_pose=a["ego_pose"],
+            labels=labels,
             points=a["xyz"][valid],
             intensity=a["intensity"][valid],
             ring=np.nonzero(valid)[0],
             visibility=lidar_visibility(
-                boxes, a["track_ids"], a["num_points"], a["xyz"], valid, a["instance"], elevation
+                labels.boxes, labels.track_ids, labels.num_points, a["xyz"], valid, a["instance"], elevation
             ),
         )
 
