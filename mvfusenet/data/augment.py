@@ -11,6 +11,7 @@ inv(P'_0) P'_k = A inv(P_0) P_k A^-1, so the whole window stays physically consi
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 
 import numpy as np
@@ -65,19 +66,20 @@ def augment_frames(frames: Sequence[FrameLike], transform: np.ndarray) -> list[F
             instance=getattr(s, "instance", None),
         )
         boxes = np.asarray(f.boxes, dtype=np.float64).reshape(-1, 7)
+        # The geometric labels move with the frame; every other label (classes, ids, validity) is kept.
+        labels = dataclasses.replace(
+            f.labels,
+            boxes=transform_boxes(a, boxes) if len(boxes) else boxes.copy(),
+            future=_xy(a, f.future),
+            past=_xy(a, f.past),
+            velocities=np.asarray(f.velocities, dtype=np.float64) @ a[:3, :3].T,
+        )
         out.append(
             FrameArrays(
                 sweep=sweep,
                 ego_pose=np.asarray(f.ego_pose, dtype=np.float64) @ a_inv,
                 timestamp=f.timestamp,
-                boxes=transform_boxes(a, boxes) if len(boxes) else boxes.copy(),
-                classes=f.classes,
-                track_ids=f.track_ids,
-                future=_xy(a, f.future),
-                future_valid=f.future_valid,
-                past=_xy(a, f.past),
-                velocities=np.asarray(f.velocities, dtype=np.float64) @ a[:3, :3].T,
-                num_points=f.num_points,
+                labels=labels,
                 map=f.map,
             )
         )

@@ -1,7 +1,9 @@
 """The frame contract between the dataset reader (``simlidar.dataset``) and the model's data pipeline.
 
 The reader's frames are used only through these protocols; ``SweepArrays``/``FrameArrays`` are plain
-implementations of them (augmentation returns them, tests build them).
+implementations of them (augmentation returns them, tests build them). A frame's labels are the dataset's
+own record, ``simlidar.dataset.FrameLabels`` (its fields, shapes and dtypes come from the frame schema),
+each also an attribute of the frame (``frame.boxes`` is ``frame.labels.boxes``).
 
 Frames (docs/conventions.md): x forward, y left, z up; poses 4x4 float64 frame -> world; a sweep's
 points are in the sensor frame at the sweep's end time (motion-compensated); boxes, trajectories and
@@ -14,6 +16,8 @@ from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
 import numpy as np
+
+from simlidar.dataset import FrameLabels, LabelAccess
 
 __all__ = ["FrameArrays", "FrameLike", "MapLike", "SensorLike", "SweepArrays", "SweepLike"]
 
@@ -46,15 +50,17 @@ class MapLike(Protocol):
 class FrameLike(Protocol):
     """One labelled frame (every 0.1 s).
 
-    sweep; ego_pose (4, 4) float64 sensor -> world at the sweep end; timestamp float s; boxes (N, 7)
-    [x, y, z, l, w, h, yaw]; classes (N,) uint8; track_ids (N,) int64; future (N, 30, 2) centres at
-    +0.1 .. +3.0 s; future_valid (N, 30) bool; past (N, 5, 2); velocities (N, 3); num_points (N,) points
-    of the actor in this sweep; map.
+    sweep; ego_pose (4, 4) float64 sensor -> world at the sweep end; timestamp float s; labels, a
+    ``FrameLabels`` (boxes (N, 7) [x, y, z, l, w, h, yaw], classes, track_ids, future (N, 30, 2) centres at
+    +0.1 .. +3.0 s, ...: its docstring lists them); map. The labels the model reads are attributes of the
+    frame as well: those declared after ``map`` (names of the schema's labels, which a test checks).
     """
 
     sweep: SweepLike
     ego_pose: np.ndarray
     timestamp: float
+    labels: FrameLabels
+    map: MapLike
     boxes: np.ndarray
     classes: np.ndarray
     track_ids: np.ndarray
@@ -63,7 +69,6 @@ class FrameLike(Protocol):
     past: np.ndarray
     velocities: np.ndarray
     num_points: np.ndarray
-    map: MapLike
 
 
 @runtime_checkable
@@ -88,18 +93,12 @@ class SweepArrays:
 
 
 @dataclass(frozen=True)
-class FrameArrays:
-    """A concrete ``FrameLike``."""
+class FrameArrays(LabelAccess):
+    """A concrete ``FrameLike``: ``frame.boxes`` etc. read ``frame.labels`` (``FrameLabels.empty()`` for a
+    frame without labels, as in the closed loop)."""
 
     sweep: SweepLike
     ego_pose: np.ndarray
     timestamp: float
-    boxes: np.ndarray
-    classes: np.ndarray
-    track_ids: np.ndarray
-    future: np.ndarray
-    future_valid: np.ndarray
-    past: np.ndarray
-    velocities: np.ndarray
-    num_points: np.ndarray
+    labels: FrameLabels
     map: MapLike

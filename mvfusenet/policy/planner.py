@@ -9,6 +9,7 @@ from typing import ClassVar
 import numpy as np
 import torch
 
+from simlidar.dataset import FrameLabels
 from simlidar.geometry import invert, pose_from_xyz_yaw, transform_points
 from simlidar.policies import Mission, Obstacles, RulePlanner
 
@@ -20,11 +21,6 @@ from ..detections import FrameDetections
 __all__ = ["ModelPlanner", "detections_to_obstacles"]
 
 SCORE_THRESHOLD = 0.3  # detections below this centre probability are not planned around
-_EMPTY = {
-    "boxes": np.zeros((0, 7)), "classes": np.zeros(0, np.uint8), "track_ids": np.zeros(0, np.int64),
-    "future": np.zeros((0, 30, 2)), "future_valid": np.zeros((0, 30), bool), "past": np.zeros((0, 5, 2)),
-    "velocities": np.zeros((0, 3)), "num_points": np.zeros(0, np.int64),
-}  # fmt: skip
 
 
 def detections_to_obstacles(dets: FrameDetections, sensor_to_ego: np.ndarray, dt: float, min_score: float) -> Obstacles:
@@ -88,7 +84,7 @@ class ModelPlanner(RulePlanner):
         lidar = obs["lidar"]
         sweep = SweepArrays(xyz=obs["points"], valid=lidar[2] > 0.5, intensity=lidar[1])
         self.window.append(FrameArrays(sweep=sweep, ego_pose=obs["pose"], timestamp=float(info["time"]),
-                                       map=self.mission.map, **_EMPTY))  # fmt: skip
+                                       labels=FrameLabels.empty(), map=self.mission.map))  # fmt: skip
         e = info["ego"]
         if len(self.window) < self.window.maxlen:
             return Obstacles(np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros((0, 6, 2)), np.arange(1, 7) * 0.5)

@@ -4,17 +4,17 @@ workers and DDP ranks share through the page cache.
 A training window is K + 1 = 5 consecutive frames and a shuffled epoch visits each frame in five windows,
 at random times: read through the dataset reader, each frame would be decompressed five times an epoch.
 The cache holds what the model's pipeline reads of a frame (its points as the range image's xyz,
-intensity and valid, the pose, the labels) uncompressed; a window is then five memory copies.
+intensity and valid, the pose, every label) uncompressed; a window is then five memory copies.
 
-Layout of ``ROOT/<manifest sha256[:16]>-v1/`` (``.npy`` files, ``np.load(mmap_mode="r")``; F frames,
-L labelled actors over all frames, H x W the sensor's image):
+Layout of ``ROOT/<manifest sha256[:16]>-v2/`` (``.npy`` files, ``np.load(mmap_mode="r")``; F frames,
+L labelled actors over all frames, H x W the sensor's image; dtypes as the dataset's frame schema):
 
     meta.json                   cache version, dataset path and manifest checksum, F, L, H, W
     xyz (F, H, W, 3) float32    intensity (F, H, W) float32    valid (F, H, W) bool
     ego_pose (F, 4, 4) float64  timestamp (F,) float64         sequence (F,) int64
     offset (F + 1,) int64       frame k's actors are rows offset[k] : offset[k + 1] of:
-    boxes (L, 7)  classes (L,)  track_ids (L,)  velocities (L, 3)  num_points (L,)
-    future (L, 30, 2)  future_valid (L, 30)  past (L, 5, 2)
+    one file per label of ``simlidar.dataset.LABEL_NAMES``: boxes (L, 7), classes (L,), types (L,),
+    track_ids (L,), ..., future (L, 30, 2), future_valid (L, 30), past (L, 5, 2), past_valid (L, 5)
 
 A cache is written to a temporary directory and renamed into place: a killed build leaves nothing that
 could be mistaken for a cache. It is keyed by the dataset's manifest checksum, so a regenerated dataset
@@ -33,13 +33,15 @@ from pathlib import Path
 
 import numpy as np
 
-from ..data.contract import FrameArrays, SweepArrays
+import simlidar.dataset
+from simlidar.dataset import LABEL_NAMES, FrameLabels
+
+from ..data.contract import FrameArrays, SweepArrays, SweepLike
 
 __all__ = ["CACHE_VERSION", "FrameCache", "default_cache_root"]
 
-CACHE_VERSION = 1
-_SWEEP = ("xyz", "intensity", "valid")
-_LABELS = ("boxes", "classes", "track_ids", "velocities", "num_points", "future", "future_valid", "past")
+CACHE_VERSION = 2  # 2: every label of the schema (1 lacked types, actor_ids and past_valid)
+_SWEEP = tuple(SweepLike.__annotations__)  # what the model reads of a sweep: xyz, valid, intensity
 
 
 def default_cache_root() -> Path:
@@ -61,8 +63,6 @@ class _Reader:
 
     def __call__(self, index: int) -> dict[str, np.ndarray]:
         if self._ds is None:
-            import simlidar.dataset
-
             self._ds = simlidar.dataset.open(self.path)
         return self._ds.read(index, _SWEEP)
 
@@ -123,14 +123,14 @@ class FrameCache(Sequence[FrameArrays]):
         save("ego_pose", np.stack([lab.ego_pose for lab in labels]) if n else np.zeros((0, 4, 4)))
         save("timestamp", np.array([lab.timestamp for lab in labels], dtype=np.float64))
         save("sequence", np.array([lab.sequence for lab in labels], dtype=np.int64))
-        for name in _LABELS:
-            parts = [getattr(lab, name) for lab in labels]
-            save(name, np.concatenate(parts) if parts else np.zeros(0))
-        shapes = {"xyz": ((n, h, w, 3), np.float32), "intensity": ((n, h, w), np.float32), "valid": ((n, h, w), bool)}
-        arrays = {
-            name: np.lib.format.open_memmap(out / f"{name}.npy", mode="w+", dtype=dtype, shape=shape)
-            for name, (shape, dtype) in shapes.items()
-        }
+        none = FrameLabels.empty().arrays()  # the right dtype and trailing shape when there is no frame
+        for name in LABEL_NAMES:
+            save(name, np.concatenate([none[name], *(getattr(lab, name) for lab in labels)]))
+        arrays = {}
+        for name in _SWEEP:
+            spec = simlidar.dataset.spec(name)
+            shape, dtype = (n, *spec.expected_shape(h, w, None)), spec.dtype
+            arrays[name] = np.lib.format.open_memmap(out / f"{name}.npy", mode="w+", dtype=dtype, shape=shape)
         loader = torch.utils.data.DataLoader(
             range(n), batch_size=None, num_workers=workers, collate_fn=_Reader(str(dataset.path))
         )
@@ -164,11 +164,11 @@ class FrameCache(Sequence[FrameArrays]):
         lo, hi = int(a["offset"][k]), int(a["offset"][k + 1])
         valid = np.array(a["valid"][k])
         sweep = SweepArrays(xyz=np.array(a["xyz"][k]), valid=valid, intensity=np.array(a["intensity"][k]))
-        label = {name: np.array(a[name][lo:hi]) for name in _LABELS}
+        labels = FrameLabels(**{name: np.array(a[name][lo:hi]) for name in LABEL_NAMES})
         return FrameArrays(
             sweep=sweep,
             ego_pose=np.array(a["ego_pose"][k]),
             timestamp=float(a["timestamp"][k]),
+            labels=labels,
             map=self._maps[int(a["sequence"][k])],
-            **label,
         )

@@ -20,6 +20,7 @@ import torch
 
 from mvfusenet.data import FrameArrays, SweepArrays
 from simlidar.classes import Semantic
+from simlidar.dataset import FrameLabels
 from simlidar.geometry import invert, pose_from_xyz_yaw, transform_boxes, transform_points
 from simlidar.sensor import load_spec
 from simlidar.world import MAP_LAYERS
@@ -169,20 +170,20 @@ def make_frame(t: float) -> FrameArrays:
         if a.leaves_after is not None:
             future_valid[k, a.leaves_after :] = False
     velocity_world = np.array([[a.speed * math.cos(a.yaw), a.speed * math.sin(a.yaw), 0.0] for a in ACTORS])
-    return FrameArrays(
-        sweep=sweep,
-        ego_pose=pose,
-        timestamp=t,
+    labels = FrameLabels(
         boxes=boxes,
         classes=np.array([int(a.semantic) for a in ACTORS], dtype=np.uint8),
+        types=np.array([a.semantic.name.lower() for a in ACTORS]),
         track_ids=np.array([a.track_id for a in ACTORS], dtype=np.int64),
+        actor_ids=np.array([f"actor{a.track_id}" for a in ACTORS]),
+        velocities=velocity_world @ to_sensor[:3, :3].T,
+        num_points=np.array([counts[a.track_id] for a in ACTORS], dtype=np.int64),
         future=centres([t + PERIOD * (k + 1) for k in range(HORIZON)]),
         future_valid=future_valid,
         past=centres([t - PERIOD * (PAST - k) for k in range(PAST)]),
-        velocities=velocity_world @ to_sensor[:3, :3].T,
-        num_points=np.array([counts[a.track_id] for a in ACTORS], dtype=np.int64),
-        map=AnalyticMap(),
+        past_valid=np.ones((len(ACTORS), PAST), dtype=bool),
     )
+    return FrameArrays(sweep=sweep, ego_pose=pose, timestamp=t, labels=labels, map=AnalyticMap())
 
 
 def make_frames(num: int = 5, start: float = 0.0) -> list[FrameArrays]:

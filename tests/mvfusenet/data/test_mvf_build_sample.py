@@ -12,6 +12,7 @@ import torch
 from mvfusenet.config import DETECTION_CLASSES, POINT_FEATURES, get_config
 from mvfusenet.data import FrameArrays, SweepArrays, build_sample, collate, make_targets
 from mvfusenet.decode import decode_boxes
+from simlidar.dataset import LABEL_NAMES, FrameLabels
 from simlidar.geometry import invert, transform_points
 from simlidar.sensor.rangeimage import project_points
 
@@ -75,7 +76,9 @@ def test_targets_encode_the_reference_boxes(sample, scene_frames):
 
 
 def _with(frame: FrameArrays, **changes) -> FrameArrays:
-    return dataclasses.replace(frame, **changes)
+    """The frame with some of its fields or labels replaced."""
+    labels = {k: changes.pop(k) for k in list(changes) if k in LABEL_NAMES}
+    return dataclasses.replace(frame, labels=dataclasses.replace(frame.labels, **labels), **changes)
 
 
 def test_target_filters_and_same_cell_actors(scene_frames):
@@ -167,12 +170,13 @@ def test_gaussian_radius_and_heatmap_hand_case():
     assert (9 - d) * (4 - d) == pytest.approx(7.2 / 1.1)
     # A 2 x 2 m vehicle of the tiny config (1 m cells) sits at a cell centre: radius max(int(0.6), 1) = 1,
     # sigma 0.5, so its 8 neighbours hold exp(-2) (diagonal) and exp(-1 / 0.5) ... exp(-d^2 / 0.5).
-    frame = FrameArrays(
-        sweep=None, ego_pose=np.eye(4), timestamp=0.0, boxes=np.array([[0.5, 0.5, -1.0, 2.0, 2.0, 1.5, 0.0]]),
-        classes=np.array([DETECTION_CLASSES[0]], np.uint8), track_ids=np.array([1]),
-        future=np.zeros((1, 30, 2)), future_valid=np.ones((1, 30), bool), past=np.zeros((1, 5, 2)),
-        velocities=np.zeros((1, 3)), num_points=np.array([10]), map=None,
+    labels = FrameLabels(
+        boxes=np.array([[0.5, 0.5, -1.0, 2.0, 2.0, 1.5, 0.0]]), classes=np.array([DETECTION_CLASSES[0]], np.uint8),
+        types=np.array(["car"]), track_ids=np.array([1]), actor_ids=np.array(["car0"]), velocities=np.zeros((1, 3)),
+        num_points=np.array([10]), future=np.zeros((1, 30, 2)), future_valid=np.ones((1, 30), bool),
+        past=np.zeros((1, 5, 2)), past_valid=np.ones((1, 5), bool),
     )  # fmt: skip
+    frame = FrameArrays(sweep=None, ego_pose=np.eye(4), timestamp=0.0, labels=labels, map=None)
     heatmap, obj, _ = make_targets(frame, TINY)
     i, j = obj.cell[0].tolist()
     patch = heatmap[0, i - 1 : i + 2, j - 1 : j + 2].numpy()

@@ -6,6 +6,7 @@ import numpy as np
 
 import simlidar.dataset
 from mvfusenet.training.frame_cache import FrameCache
+from simlidar.dataset import LABEL_NAMES
 
 
 def test_cached_frames_equal_the_reader_and_are_reused(sensor_dataset, tmp_path):
@@ -17,9 +18,11 @@ def test_cached_frames_equal_the_reader_and_are_reused(sensor_dataset, tmp_path)
         a, b = cache[i], ds[i]
         for name in ("xyz", "valid", "intensity"):
             np.testing.assert_array_equal(getattr(a.sweep, name), getattr(b.sweep, name))
-        for name in ("ego_pose", "boxes", "classes", "track_ids", "velocities", "num_points", "future",
-                     "future_valid", "past"):  # fmt: skip
-            np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)
+        np.testing.assert_array_equal(a.ego_pose, b.ego_pose)
+        for name in LABEL_NAMES:  # every label of the schema, in its dtype
+            x, y = getattr(a, name), getattr(b, name)
+            assert x.dtype == y.dtype, name
+            np.testing.assert_array_equal(x, y, err_msg=name)
         assert a.timestamp == b.timestamp and a.map is ds.map(b.sequence)
     (entry,) = [p for p in tmp_path.iterdir()]  # one directory, no temporary left
     mtime = (entry / "meta.json").stat().st_mtime_ns
