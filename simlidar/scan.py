@@ -20,12 +20,12 @@ from pathlib import Path
 import numpy as np
 
 from .actor_meshes import ActorMeshes
-from .dataset.format import FUTURE_STEPS, PAST_STEPS  # TODO(schema): from .schema
 from .geometry import interpolate
 from .labels import StateWindow, TrackRegistry, frame_labels
 from .lidar import ActorPoses, SpinningLidar, sweep_motion
 from .mesh import LabelledMesh
 from .scenario import FRAME_PERIOD, FUTURE_HORIZON, Scenario
+from .schema import FUTURE_STEPS, PAST_STEPS, SWEEP_NAMES
 from .sensor import Effects, LidarSpec, load_spec, mount_pose
 from .sweep import Sweep
 from .traffic import TrafficState
@@ -167,17 +167,8 @@ class Scanner:
             raise ValueError(f"step {step}: its future is not pushed yet")
         sweep, motion = self.sweep(step)
         labels = frame_labels(self.window, step, sweep.pose, self.roi, self._steps[step].size, sweep.instance)
-        arrays = {
-            "timestamp": np.float64(sweep.timestamp),
-            "ego_pose": sweep.pose,
-            "range": sweep.range,
-            "intensity": sweep.intensity,
-            "xyz": sweep.xyz,
-            "valid": sweep.valid,
-            "label": sweep.label,
-            "instance": sweep.instance,
-            "velocity": sweep.velocity,
-            "sensor_motion": motion,
-        }
+        # the schema's frame arrays (simlidar.schema): the frame's own, the sweep's, the labels'
+        arrays = {"timestamp": np.float64(sweep.timestamp), "ego_pose": sweep.pose, "sensor_motion": motion}
+        arrays.update({name: getattr(sweep, name) for name in SWEEP_NAMES})
         arrays.update(labels.arrays())
         return arrays
