@@ -19,6 +19,8 @@ from dataclasses import dataclass
 import torch
 from torch.utils.flop_counter import FlopCounterMode
 
+from simlidar.errors import InputError
+
 from .config import MVFuseNetConfig
 from .data.synthetic import synthetic_inputs, synthetic_queries, synthetic_targets, uniform_elevation
 from .losses import mvfusenet_loss
@@ -61,9 +63,9 @@ def bench(
     """Measure one configuration (with its variant) on one device, in float32 or under bfloat16 / float16
     autocast (``precision``; the loss in float32, as in training)."""
     if repeats < 1 or warmup < 0 or batch_size < 1:
-        raise ValueError("repeats and batch_size must be at least 1, warmup at least 0")
+        raise InputError("repeats and batch_size must be at least 1, warmup at least 0")
     if precision not in ("fp32", "bf16", "fp16"):
-        raise ValueError(f"precision must be fp32, bf16 or fp16, got {precision!r}")
+        raise InputError(f"precision must be fp32, bf16 or fp16, got {precision!r}")
     dtype = {"bf16": torch.bfloat16, "fp16": torch.float16}.get(precision)
     dev = torch.device(device)
     torch.manual_seed(0)

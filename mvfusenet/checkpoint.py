@@ -11,6 +11,8 @@ from pathlib import Path
 
 import torch
 
+from simlidar.errors import InputError
+
 from .config import MVFuseNetConfig
 from .model.mvfusenet import MVFuseNet
 
@@ -41,7 +43,7 @@ class Checkpoint:
     extra: dict
 
 
-class CheckpointError(ValueError):
+class CheckpointError(InputError):
     """A checkpoint that cannot be used; the message names the file."""
 
 
@@ -127,8 +129,8 @@ def resolve_checkpoint(path: str | Path) -> Path:
         best = p / "best.pt"
         if not best.is_file():
             last = " (it has last.pt: pass RUN/last.pt to use the latest weights)" if (p / "last.pt").is_file() else ""
-            raise ValueError(f"--checkpoint {p}: a directory without best.pt{last}")
+            raise InputError(f"--checkpoint {p}: a directory without best.pt{last}")
         return best
     if not p.is_file():
-        raise ValueError(f"--checkpoint {p}: no such file or run directory")
+        raise InputError(f"--checkpoint {p}: no such file or run directory")
     return p

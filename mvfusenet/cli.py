@@ -24,6 +24,8 @@ import dataclasses
 import json
 import sys
 
+from simlidar.errors import ExternalError, InputError, UsageError
+
 from .config import CONFIGS, STRATEGIES, VIEWS, get_config
 from .evaluation import commands as evaluation_commands
 from .report import commands as report_commands
@@ -92,7 +94,7 @@ def _bench(args: argparse.Namespace) -> int:
     base = get_config(args.config)
     if args.all_variants:
         if args.temporal or args.backbone or args.strategy:
-            raise ValueError("--all-variants runs every study variant; drop --temporal/--backbone/--strategy")
+            raise UsageError("--all-variants runs every study variant; drop --temporal/--backbone/--strategy")
         configs = [
             base.with_variant(temporal=v.temporal, backbone=v.backbone, strategy=v.strategy) for v in study_variants()
         ]
@@ -100,7 +102,7 @@ def _bench(args: argparse.Namespace) -> int:
         changes = {k: getattr(args, k) for k in ("temporal", "backbone", "strategy") if getattr(args, k)}
         configs = [base.with_variant(**changes)]
     if args.device == "cuda" and not torch.cuda.is_available():
-        raise ValueError("--device cuda: no CUDA device is available")
+        raise UsageError("--device cuda: no CUDA device is available")
     devices = ["cpu", "cuda"] if args.device == "auto" and torch.cuda.is_available() else [args.device]
     devices = ["cpu" if d == "auto" else d for d in devices]
     if args.threads:
@@ -130,7 +132,7 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         return args.func(args)
-    except (ValueError, OSError) as exc:  # bad input of any kind: datasets, checkpoints, files, options
+    except (InputError, ExternalError, OSError) as exc:  # bad input of any kind; anything else is a bug
         print(f"mvfusenet: error: {exc}", file=sys.stderr)
         return 2
 

@@ -20,6 +20,7 @@ import math
 from dataclasses import dataclass, field
 
 from simlidar.classes import Semantic
+from simlidar.errors import InputError
 
 __all__ = [
     "BOX_PARAMS",
@@ -569,5 +570,5 @@ def get_config(name: str, **variant) -> MVFuseNetConfig:
     try:
         config = CONFIGS[name]
     except KeyError:
-        raise ValueError(f"unknown config {name!r}; known: {', '.join(CONFIGS)}") from None
+        raise InputError(f"unknown config {name!r}; known: {', '.join(CONFIGS)}") from None
     return config.with_variant(**variant) if variant else config

@@ -1,7 +1,10 @@
 """The `simlidar` command line.
 
-Every subcommand turns bad input into one line on stderr naming the culprit and exit status 2;
-files are written whole or not at all.
+Every subcommand turns bad input (simlidar.errors.InputError, an unusable file) and failures outside
+this code (simlidar.errors.ExternalError) into one line on stderr and exit status 2; files are written
+whole or not at all. Any other exception is a bug and shows its traceback. Each command imports what
+it runs inside its function, so that ``--help`` and argument errors answer without loading SUMO,
+Embree or the compiled kernels.
 """
 
 from __future__ import annotations
@@ -15,14 +18,11 @@ from pathlib import Path
 
 import numpy as np
 
+from .errors import ExternalError, InputError, UsageError
 from .io import atomic_write
-from .sensor import SpecError, known_presets, load_spec
+from .sensor import known_presets, load_spec
 
 __all__ = ["main"]
-
-
-class UsageError(Exception):
-    """Bad input found by a subcommand; its message is printed as is."""
 
 
 def _pose(text: str) -> np.ndarray:
@@ -348,7 +348,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     run: Callable[[argparse.Namespace], None] = args.run
     try:
         run(args)
-    except (UsageError, SpecError, OSError, ValueError, RuntimeError) as exc:
+    except (InputError, ExternalError, OSError) as exc:
         print(f"simlidar {args.command}: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from .classes import Semantic
+from .errors import InputError
 
 __all__ = ["LabelledMesh", "load_mesh_file"]
 
@@ -92,8 +93,8 @@ def load_mesh_file(path: str | Path, semantic: Semantic = Semantic.OTHER, reflec
     try:
         loaded = trimesh.load(path, force="mesh", process=False)
     except Exception as exc:  # trimesh raises many kinds; the user needs the file name and the reason
-        raise ValueError(f"cannot read mesh file {path}: {exc}") from exc
+        raise InputError(f"cannot read mesh file {path}: {exc}") from exc
     faces = np.asarray(getattr(loaded, "faces", np.zeros((0, 3))))
     if faces.ndim != 2 or len(faces) == 0:
-        raise ValueError(f"mesh file {path} holds no triangles")
+        raise InputError(f"mesh file {path} holds no triangles")
     return LabelledMesh.from_trimesh(loaded, semantic, reflectivity)

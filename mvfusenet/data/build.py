@@ -26,6 +26,7 @@ from collections.abc import Sequence
 import numpy as np
 import torch
 
+from simlidar.errors import InputError
 from simlidar.geometry import invert, transform_points
 
 from ..config import BOX_PARAMS, DETECTION_CLASSES, MVFuseNetConfig
@@ -69,11 +70,11 @@ def check_elevation(elevation, height: int) -> np.ndarray:
     """The beam elevation table (H,) as float64, or a ValueError if it cannot be the model's RV rows."""
     e = np.array(elevation, dtype=np.float64)  # a writable copy (presets hand out read-only arrays)
     if e.ndim != 1 or e.shape[0] != height:
-        raise ValueError(f"beam elevation table must have {height} entries (the config's rv.height), got {e.shape}")
+        raise InputError(f"beam elevation table must have {height} entries (the config's rv.height), got {e.shape}")
     if not np.all(np.isfinite(e)) or np.any(np.abs(e) >= np.pi / 2):
-        raise ValueError("beam elevations must be finite radians in (-pi/2, pi/2)")
+        raise InputError("beam elevations must be finite radians in (-pi/2, pi/2)")
     if height > 1 and not np.all(np.diff(e) < 0):
-        raise ValueError("beam elevations must be strictly descending (row 0 is the highest beam)")
+        raise InputError("beam elevations must be strictly descending (row 0 is the highest beam)")
     return e
 
 
@@ -89,12 +90,12 @@ def rv_inputs(
     for k, f in enumerate(frames):
         pose = np.asarray(f.ego_pose, dtype=np.float64)
         if pose.shape != (4, 4) or not np.all(np.isfinite(pose)):
-            raise ValueError(f"frame {k}: ego_pose must be a finite (4, 4) matrix")
+            raise InputError(f"frame {k}: ego_pose must be a finite (4, 4) matrix")
         valid = np.asarray(f.sweep.valid, dtype=bool)
         xyz = np.asarray(f.sweep.xyz)[valid].astype(np.float64)
         intensity = np.asarray(f.sweep.intensity)[valid].astype(np.float64)
         if not (np.all(np.isfinite(xyz)) and np.all(np.isfinite(intensity))):
-            raise ValueError(f"frame {k} (t={f.timestamp}): NaN or inf in the valid points' xyz or intensity")
+            raise InputError(f"frame {k} (t={f.timestamp}): NaN or inf in the valid points' xyz or intensity")
         to_ref = ref_inv @ pose
         ref = transform_points(to_ref, xyz)
         feats.append(np.concatenate([xyz, ref, intensity[:, None]], axis=1))
@@ -125,9 +126,9 @@ def make_targets(frame: FrameLike, config: MVFuseNetConfig) -> tuple[torch.Tenso
     future = np.asarray(frame.future, dtype=np.float64).reshape(count, -1, 2)
     future_valid = np.asarray(frame.future_valid, dtype=bool).reshape(count, -1)
     if future.shape[1] != horizon or future_valid.shape[1] != horizon:
-        raise ValueError(f"frames carry {future.shape[1]} future waypoints, the config forecasts {horizon}")
+        raise InputError(f"frames carry {future.shape[1]} future waypoints, the config forecasts {horizon}")
     if not np.all(np.isfinite(boxes)):
-        raise ValueError(f"frame t={frame.timestamp}: NaN or inf in boxes")
+        raise InputError(f"frame t={frame.timestamp}: NaN or inf in boxes")
     num_points = np.asarray(frame.num_points).reshape(count)
     track_ids = np.asarray(frame.track_ids, dtype=np.int64).reshape(count)
 
@@ -177,7 +178,7 @@ def make_targets(frame: FrameLike, config: MVFuseNetConfig) -> tuple[torch.Tenso
         axis=1,
     )
     if len(sel) and not np.all(np.isfinite(box)):
-        raise ValueError(f"frame t={frame.timestamp}: a target box has a non-positive length, width or height")
+        raise InputError(f"frame t={frame.timestamp}: a target box has a non-positive length, width or height")
     m = len(sel)
     objects = ObjectTargets(
         batch_index=torch.zeros(m, dtype=torch.long),
@@ -199,12 +200,12 @@ def map_raster(ref: FrameLike, config: MVFuseNetConfig) -> np.ndarray:
     n_in = config.bev.n_in
     raster = np.asarray(ref.map.rasterize(ref.ego_pose, config.bev.roi_m, config.bev.in_cell_m), dtype=np.float32)
     if raster.shape != (config.map_channels, n_in, n_in):
-        raise ValueError(
+        raise InputError(
             f"map raster has shape {raster.shape}, expected ({config.map_channels}, {n_in}, {n_in}) "
             f"(config.map_channels, BEV input grid); map layers: {tuple(ref.map.layers)}"
         )
     if not np.all(np.isfinite(raster)):
-        raise ValueError("map raster holds NaN or inf")
+        raise InputError("map raster holds NaN or inf")
     return raster
 
 

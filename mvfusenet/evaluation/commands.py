@@ -6,6 +6,9 @@
 
 Both print the paper's Table 2 layout; ``--json`` writes the documented JSON (docs/evaluation.md). Every
 input is checked (dataset, checkpoint, its fit to the dataset, the output paths) before any compute.
+
+Each command imports what it runs inside its function: ``--help`` and argument errors answer without
+loading torch.
 """
 
 from __future__ import annotations
@@ -15,6 +18,7 @@ import json
 import sys
 from pathlib import Path
 
+from simlidar.errors import UsageError
 from simlidar.io import atomic_write
 
 __all__ = ["register"]
@@ -25,9 +29,9 @@ def _output(path: str | None, flag: str) -> Path | None:
         return None
     p = Path(path)
     if p.is_dir():
-        raise ValueError(f"{flag} {p}: is a directory, give a file name")
+        raise UsageError(f"{flag} {p}: is a directory, give a file name")
     if not p.parent.is_dir():
-        raise ValueError(f"{flag} {p}: the directory {p.parent} does not exist")
+        raise UsageError(f"{flag} {p}: the directory {p.parent} does not exist")
     return p
 
 
@@ -52,14 +56,14 @@ def _eval(args: argparse.Namespace) -> int:
     pred_out = _output(args.predictions, "--predictions")
     ckpt_path = resolve_checkpoint(args.checkpoint)
     if args.device == "cuda" and not torch.cuda.is_available():
-        raise ValueError("--device cuda: no CUDA device is available")
+        raise UsageError("--device cuda: no CUDA device is available")
     dataset = simlidar.dataset.open(args.data)
     ckpt = load_checkpoint(ckpt_path)
     model = model_from(ckpt, ckpt_path)
     check_compatible(model.config, dataset, args.data)
     windows = WindowDataset(dataset, dataset.sensor.elevation, model.config)
     if len(windows) == 0:
-        raise ValueError(f"{args.data}: no frame has a full window of {model.config.num_sweeps} sweeps")
+        raise UsageError(f"{args.data}: no frame has a full window of {model.config.num_sweeps} sweeps")
     model = model.to(args.device)
     from tqdm import tqdm
 

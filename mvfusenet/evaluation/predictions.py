@@ -27,6 +27,8 @@ from pathlib import Path
 
 import numpy as np
 
+from simlidar.errors import InputError
+
 from ..detections import DETECTION_SEMANTICS, FrameDetections
 
 __all__ = [
@@ -47,7 +49,7 @@ CLASS_NAMES: tuple[str, ...] = tuple(c.name.lower() for c in DETECTION_SEMANTICS
 _SEMANTIC_OF = {c.name.lower(): int(c) for c in DETECTION_SEMANTICS}
 
 
-class PredictionsError(ValueError):
+class PredictionsError(InputError):
     """A predictions file that cannot be used; the message names the file and the culprit."""
 
 

@@ -14,6 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from simlidar.errors import InputError
+
 from ..config import MVFuseNetConfig
 from ..data import WindowDataset, collate
 from ..decode import detect
@@ -38,26 +40,26 @@ def check_compatible(config: MVFuseNetConfig, dataset, where: str) -> None:
     """ValueError naming ``where`` (the dataset) when ``config``'s model cannot read ``dataset``."""
     sensor = dataset.sensor
     if sensor.rows != config.rv.height:
-        raise ValueError(
+        raise InputError(
             f"{where}: its sensor {sensor.name} has {sensor.rows} beams, the {config.name} config's range view "
             f"{config.rv.height} rows"
         )
     period = float(dataset.manifest["frame_period"])
     if abs(period - config.sweep_period_s) > 1e-9:
-        raise ValueError(
+        raise InputError(
             f"{where}: frames every {period} s, the {config.name} config's sweeps every {config.sweep_period_s} s"
         )
     if len(dataset) == 0:
-        raise ValueError(f"{where}: the dataset has no frames")
+        raise InputError(f"{where}: the dataset has no frames")
     labels = dataset.labels(0)
     if labels.future.shape[1] < config.trajectory.horizon:
-        raise ValueError(
+        raise InputError(
             f"{where}: labels hold {labels.future.shape[1]} future waypoints, the model forecasts "
             f"{config.trajectory.horizon}"
         )
     layers = dataset.map(labels.sequence).layers
     if len(layers) != config.map_channels:
-        raise ValueError(f"{where}: {len(layers)} map layers {tuple(layers)}, the model reads {config.map_channels}")
+        raise InputError(f"{where}: {len(layers)} map layers {tuple(layers)}, the model reads {config.map_channels}")
 
 
 def predictions_header(model: MVFuseNet, dataset, frames: Sequence[int], checkpoint: str | None) -> PredictionsHeader:

@@ -10,6 +10,7 @@ import numpy as np
 import torch
 
 from simlidar.dataset import FrameLabels
+from simlidar.errors import InputError
 from simlidar.geometry import invert, pose_from_xyz_yaw, transform_points
 from simlidar.policies import Mission, Obstacles, RulePlanner
 
@@ -56,7 +57,7 @@ class ModelPlanner(RulePlanner):
 
     def __init__(self, checkpoint: str | Path, device: str = "cpu", min_score: float = SCORE_THRESHOLD) -> None:
         if checkpoint is None:
-            raise ValueError("policy planner-model needs --checkpoint (an MVFuseNet checkpoint or run directory)")
+            raise InputError("policy planner-model needs --checkpoint (an MVFuseNet checkpoint or run directory)")
         path = resolve_checkpoint(checkpoint)
         self.checkpoint = path
         self.model = model_from(load_checkpoint(path), path).to(device).eval()
@@ -71,7 +72,7 @@ class ModelPlanner(RulePlanner):
             raise ValueError("planner-model needs the mission's sensor and map")
         rows = len(mission.sensor.elevation)
         if rows != c.rv.height:
-            raise ValueError(
+            raise InputError(
                 f"{self.checkpoint}: a {c.name} model reads {c.rv.height}-beam range images; "
                 f"this scenario's sensor {mission.sensor.name} has {rows} beams"
             )

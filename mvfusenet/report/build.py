@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import simlidar.dataset
+from simlidar.errors import InputError
 from simlidar.io import atomic_write
 
 from ..checkpoint import load_checkpoint, model_from
@@ -56,14 +57,14 @@ def write_report(
 
     run, out = Path(run), Path(out)
     if not run.is_dir():
-        raise ValueError(f"{run}: no such run directory")
+        raise InputError(f"{run}: no such run directory")
     ckpt_path = run / "best.pt" if (run / "best.pt").is_file() else run / "last.pt"
     if not ckpt_path.is_file():
-        raise ValueError(f"{run}: no best.pt or last.pt (not a training run, or one that never saved)")
+        raise InputError(f"{run}: no best.pt or last.pt (not a training run, or one that never saved)")
     if not (run / "metrics.csv").is_file():
-        raise ValueError(f"{run}: no metrics.csv (not a training run)")
+        raise InputError(f"{run}: no metrics.csv (not a training run)")
     if frames < 0:
-        raise ValueError("--frames must be non-negative")
+        raise InputError("--frames must be non-negative")
     rows = read_metrics(run / "metrics.csv")
     dataset = simlidar.dataset.open(data)
     ckpt = load_checkpoint(ckpt_path)
@@ -71,15 +72,15 @@ def write_report(
     check_compatible(model.config, dataset, str(data))
     windows = WindowDataset(dataset, dataset.sensor.elevation, model.config)
     if len(windows) == 0:
-        raise ValueError(f"{data}: no frame has a full window of {model.config.num_sweeps} sweeps")
+        raise InputError(f"{data}: no frame has a full window of {model.config.num_sweeps} sweeps")
     if out.exists() and not out.is_dir():
-        raise ValueError(f"--out {out}: exists and is not a directory")
+        raise InputError(f"--out {out}: exists and is not a directory")
     if predictions is not None:
         p = read_predictions(predictions)
         if p.header.dataset_sha256 != manifest_sha256(dataset):
-            raise ValueError(f"--predictions {predictions}: made on another dataset ({p.header.dataset}) than {data}")
+            raise InputError(f"--predictions {predictions}: made on another dataset ({p.header.dataset}) than {data}")
         if p.header.checkpoint is None or Path(p.header.checkpoint).resolve() != ckpt_path.resolve():
-            raise ValueError(f"--predictions {predictions}: made by {p.header.checkpoint}, not {ckpt_path}")
+            raise InputError(f"--predictions {predictions}: made by {p.header.checkpoint}, not {ckpt_path}")
     out.mkdir(parents=True, exist_ok=True)
 
     if predictions is not None:

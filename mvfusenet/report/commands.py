@@ -1,5 +1,9 @@
 """``mvfusenet report RUN --data DIR --out DIR [--frames N] [--predictions FILE] [--workers W] [--device D]
-[--quiet]``."""
+[--quiet]``.
+
+Each command imports what it runs inside its function: ``--help`` and argument errors answer without
+loading torch or matplotlib.
+"""
 
 from __future__ import annotations
 

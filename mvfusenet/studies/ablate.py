@@ -24,6 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import simlidar.dataset
+from simlidar.errors import InputError
 from simlidar.io import atomic_write
 
 from ..checkpoint import load_checkpoint, model_from
@@ -61,7 +62,7 @@ class StudyRow:
 def study_rows(study: str) -> list[tuple[Variant, str]]:
     """The variants of a study with their table labels, in the paper's row order."""
     if study not in STUDY_NAMES:
-        raise ValueError(f"unknown study {study!r}; known: {', '.join(STUDY_NAMES)}")
+        raise InputError(f"unknown study {study!r}; known: {', '.join(STUDY_NAMES)}")
     key, label, _ = STUDY_NAMES[study]
     variants = STUDIES[key]
     if key == "strategy":  # the paper lists one-shot first
@@ -80,7 +81,7 @@ def run_study(study: str, base, out: str | Path, workers: int = 2) -> list[Study
     out = Path(out)
     rows = study_rows(study)
     if out.exists() and not out.is_dir():
-        raise ValueError(f"--out {out}: exists and is not a directory")
+        raise InputError(f"--out {out}: exists and is not a directory")
     val = simlidar.dataset.open(base.val)
     done: list[StudyRow] = []
     for variant, label in rows:

@@ -1,6 +1,10 @@
 """``mvfusenet ablate --study NAME --data DIR --val DIR --out DIR (--steps N | --minutes M) [...]``: the
 training options of ``mvfusenet train`` apply to every variant of the study; OUT holds one run per variant
-and the study's table, JSON and plot."""
+and the study's table, JSON and plot.
+
+Each command imports what it runs inside its function: ``--help`` and argument errors answer without
+loading torch.
+"""
 
 from __future__ import annotations
 

@@ -8,6 +8,9 @@
                     [--resume] [--cache DIR] [--threads N] [--quiet]
 
 Under ``torchrun --nproc-per-node N`` each process is one rank of a DDP run (docs/training.md).
+
+Each command imports what it runs inside its function: ``--help`` and argument errors answer without
+loading torch.
 """
 
 from __future__ import annotations

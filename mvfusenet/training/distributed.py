@@ -15,6 +15,8 @@ from datetime import timedelta
 import torch
 import torch.distributed as dist
 
+from simlidar.errors import InputError
+
 __all__ = ["Distributed"]
 
 
@@ -43,7 +45,7 @@ class Distributed:
         local = int(os.environ.get("LOCAL_RANK", "0"))
         if device == "cuda":
             if not torch.cuda.is_available():
-                raise ValueError("--device cuda: no CUDA device is available")
+                raise InputError("--device cuda: no CUDA device is available")
             torch.cuda.set_device(local)
             dev = torch.device("cuda", local)
         else:

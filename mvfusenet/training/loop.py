@@ -37,6 +37,7 @@ import numpy as np
 import torch
 
 import simlidar.dataset
+from simlidar.errors import InputError
 
 from ..checkpoint import load_checkpoint, model_from, save_checkpoint, warm_start
 from ..config import MVFuseNetConfig
@@ -149,19 +150,19 @@ class _Trainer:
         for path, ds in [*zip(opts.data, self.train_sets, strict=True), (opts.val, self.val_set)]:
             check_compatible(self.config, ds, str(path))
             if not np.allclose(ds.sensor.elevation, elevation, atol=1e-9):
-                raise ValueError(f"{path}: its beam elevations differ from {opts.data[0]}'s (one model, one sensor)")
+                raise InputError(f"{path}: its beam elevations differ from {opts.data[0]}'s (one model, one sensor)")
         self.elevation = np.asarray(elevation, dtype=np.float64)
         self.state = None
         last = self.out / "last.pt"
         if opts.resume:
             if not last.is_file():
-                raise ValueError(f"--resume: {self.out} holds no last.pt to resume from")
+                raise InputError(f"--resume: {self.out} holds no last.pt to resume from")
             ckpt = load_checkpoint(last)
             if ckpt.extra.get("kind") != STATE_KIND:
-                raise ValueError(f"{last}: not a training state (a model checkpoint without the run's state)")
+                raise InputError(f"{last}: not a training state (a model checkpoint without the run's state)")
             differ = opts.differences(ckpt.extra["options"])
             if differ:
-                raise ValueError(f"--resume: {self.out} was started with other {', '.join(differ)}")
+                raise InputError(f"--resume: {self.out} was started with other {', '.join(differ)}")
             self.state = ckpt
         elif self.out.exists() and (not self.out.is_dir() or any(self.out.iterdir())):
             # A run stopped before its first checkpoint left only its options and logs: start it afresh.
@@ -169,12 +170,12 @@ class _Trainer:
                 (self.out / name).exists() for name in ("last.pt", "best.pt")
             )
             if not started_only:
-                raise ValueError(
+                raise InputError(
                     f"{self.out} exists and is not empty: pass --resume to continue its run, or a new --out"
                 )
         self.val_windows = WindowDataset(self.val_set, self.elevation, self.config)
         if len(self.val_windows) == 0:
-            raise ValueError(f"{opts.val}: no window of {self.config.num_sweeps} consecutive frames to validate on")
+            raise InputError(f"{opts.val}: no window of {self.config.num_sweeps} consecutive frames to validate on")
         self.val_keys = evenly_spaced(len(self.val_windows), opts.val_frames)
         self.log: MetricsLog | None = None
         self.best = None if self.state is None else self.state.extra.get("best")
@@ -200,7 +201,7 @@ class _Trainer:
         parts = [WindowDataset(c, self.elevation, self.config, augment=True, seed=self.opts.seed) for c in caches]
         windows = TrainingWindows(parts)
         if len(windows) < self.opts.batch_size:
-            raise ValueError(f"{len(windows)} training windows cannot fill one batch of {self.opts.batch_size}")
+            raise InputError(f"{len(windows)} training windows cannot fill one batch of {self.opts.batch_size}")
         return windows
 
     def _bar(self, total: int, desc: str):

@@ -16,6 +16,8 @@ from __future__ import annotations
 import csv
 from pathlib import Path
 
+from simlidar.errors import InputError
+
 __all__ = ["CSV_COLUMNS", "MetricsLog", "read_metrics"]
 
 CSV_COLUMNS = ("step", "phase", "elapsed_s", "name", "value")
@@ -73,5 +75,5 @@ def read_metrics(path: str | Path) -> list[dict]:
     with Path(path).open(newline="", encoding="utf-8") as f:
         reader = csv.DictReader(f)
         if tuple(reader.fieldnames or ()) != CSV_COLUMNS:
-            raise ValueError(f"{path}: not a metrics.csv (columns {reader.fieldnames}, expected {list(CSV_COLUMNS)})")
+            raise InputError(f"{path}: not a metrics.csv (columns {reader.fieldnames}, expected {list(CSV_COLUMNS)})")
         return list(reader)

@@ -7,6 +7,8 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from simlidar.errors import InputError
+
 from ..config import MVFuseNetConfig, get_config
 from .step import PRECISIONS
 
@@ -76,28 +78,28 @@ class TrainOptions:
 
     def __post_init__(self) -> None:
         if not self.data:
-            raise ValueError("give at least one training dataset (--data DIR)")
+            raise InputError("give at least one training dataset (--data DIR)")
         if (self.steps is None) == (self.minutes is None):
-            raise ValueError("give exactly one budget: --steps N or --minutes M")
+            raise InputError("give exactly one budget: --steps N or --minutes M")
         if self.steps is not None and self.steps < 1:
-            raise ValueError(f"--steps must be at least 1, got {self.steps}")
+            raise InputError(f"--steps must be at least 1, got {self.steps}")
         if self.minutes is not None and not self.minutes > 0:
-            raise ValueError(f"--minutes must be positive, got {self.minutes}")
+            raise InputError(f"--minutes must be positive, got {self.minutes}")
         if self.batch_size < 1:
-            raise ValueError(f"--batch-size must be at least 1, got {self.batch_size}")
+            raise InputError(f"--batch-size must be at least 1, got {self.batch_size}")
         if not 0 < self.end_lr <= self.lr:
-            raise ValueError("the learning rates must satisfy 0 < end_lr <= lr")
+            raise InputError("the learning rates must satisfy 0 < end_lr <= lr")
         if not 0.0 < self.pretrain_fraction < 1.0:
-            raise ValueError(f"--pretrain-fraction must be in (0, 1), got {self.pretrain_fraction}")
+            raise InputError(f"--pretrain-fraction must be in (0, 1), got {self.pretrain_fraction}")
         for name in ("val_every", "val_frames", "workers"):
             if getattr(self, name) < 0:
-                raise ValueError(f"--{name.replace('_', '-')} must be non-negative")
+                raise InputError(f"--{name.replace('_', '-')} must be non-negative")
         if self.checkpoint_every < 1:
-            raise ValueError("--checkpoint-every must be at least 1")
+            raise InputError("--checkpoint-every must be at least 1")
         if self.device not in ("cpu", "cuda"):
-            raise ValueError(f"--device must be cpu or cuda, got {self.device!r}")
+            raise InputError(f"--device must be cpu or cuda, got {self.device!r}")
         if self.precision is not None and self.precision not in PRECISIONS:
-            raise ValueError(f"--precision must be one of {PRECISIONS}, got {self.precision!r}")
+            raise InputError(f"--precision must be one of {PRECISIONS}, got {self.precision!r}")
         self.model_config()  # unknown config names and variants fail here
 
     def model_config(self) -> MVFuseNetConfig:

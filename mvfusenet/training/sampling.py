@@ -13,6 +13,8 @@ from collections.abc import Iterator
 
 import numpy as np
 
+from simlidar.errors import InputError
+
 __all__ = ["GlobalBatches"]
 
 
@@ -23,9 +25,9 @@ class GlobalBatches:
         self, num_windows: int, batch_size: int, seed: int, start: int, stop: int, rank: int = 0, world: int = 1
     ):
         if batch_size % world:
-            raise ValueError(f"the batch size {batch_size} must be a multiple of the world size {world}")
+            raise InputError(f"the batch size {batch_size} must be a multiple of the world size {world}")
         if num_windows < batch_size:
-            raise ValueError(f"{num_windows} training windows cannot fill one batch of {batch_size}")
+            raise InputError(f"{num_windows} training windows cannot fill one batch of {batch_size}")
         self.num_windows, self.batch_size, self.seed = num_windows, batch_size, seed
         self.start, self.stop, self.rank, self.world = start, stop, rank, world
         self.per_epoch = num_windows // batch_size

@@ -1,9 +1,15 @@
-"""``simlidar closed-loop`` and ``simlidar scenarios``."""
+"""``simlidar closed-loop`` and ``simlidar scenarios``.
+
+Each command imports what it runs inside its function: ``--help`` and argument errors answer without
+loading SUMO, Embree or the environments.
+"""
 
 from __future__ import annotations
 
 import argparse
 from pathlib import Path
+
+from ..errors import UsageError
 
 __all__ = ["add_commands"]
 
@@ -26,15 +32,15 @@ def _cmd_closed_loop(args: argparse.Namespace) -> None:
     from .runner import run_scenario
 
     if args.episodes < 1:
-        raise ValueError(f"--episodes must be at least 1, got {args.episodes}")
+        raise UsageError(f"--episodes must be at least 1, got {args.episodes}")
     names = _scenario_names(args.scenario)
     scenarios = {name: load(name) for name in names}  # every file validated before anything runs
     for name, sc in scenarios.items():
         if not sc.criteria.names:
-            raise ValueError(f"scenario {name}: it sets no [criteria], so there is nothing to pass or fail")
+            raise UsageError(f"scenario {name}: it sets no [criteria], so there is nothing to pass or fail")
     if args.compare:
         if args.checkpoint is None:
-            raise ValueError("--compare runs the planner on ground truth and on the model: it needs --checkpoint")
+            raise UsageError("--compare runs the planner on ground truth and on the model: it needs --checkpoint")
         policies = [make_policy(_COMPARE[0]), make_policy(_COMPARE[1], args.checkpoint, args.device)]
     else:
         policies = [make_policy(args.policy, args.checkpoint, args.device)]

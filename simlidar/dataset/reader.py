@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import InputError
 from ..schema import LABEL_NAMES, READER_ARRAYS, SWEEP_NAMES, FrameArray, FrameLabels, LabelAccess, frame_size, spec
 from ..sensor import LidarSpec
 from ..sweep import Sweep, firing_fractions
@@ -73,7 +74,7 @@ def frame_arrays(stored: dict[str, np.ndarray], specs: Sequence[FrameArray], ver
     return out
 
 
-class DatasetError(ValueError):
+class DatasetError(InputError):
     """A dataset that cannot be read; the message names the file."""
 
 

@@ -24,6 +24,8 @@ from typing import BinaryIO
 import blosc2
 import numpy as np
 
+from ..errors import InputError
+
 __all__ = ["MAGIC", "ShardError", "ShardReader", "ShardWriter"]
 
 MAGIC = b"SLIDARv2"
@@ -33,7 +35,7 @@ _TAIL = struct.Struct("<Q8s")
 _CPARAMS = {"codec": blosc2.Codec.LZ4, "clevel": 9, "filters": [blosc2.Filter.SHUFFLE], "filters_meta": [0]}
 
 
-class ShardError(ValueError):
+class ShardError(InputError):
     """A shard file that is not whole or not a v2 shard; the message names the file."""
 
 

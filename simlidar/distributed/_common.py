@@ -7,6 +7,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..errors import ExternalError
+
 Report = Callable[[int], None]
 THREADS = 1  # one Ray CPU per task: the engine's ray casting stays on it
 
@@ -21,7 +23,7 @@ class SequenceDone:
     sizes: dict[str, int] = field(default_factory=dict)
 
 
-class OutputFailed(RuntimeError):
+class OutputFailed(ExternalError):
     """The sequences ran, but their files are not all where the manifest would say."""
 
 

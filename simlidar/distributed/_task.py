@@ -6,6 +6,7 @@ import socket
 import uuid
 from pathlib import Path
 
+from ..errors import ExternalError
 from ..generate import GenerationPlan, software_versions
 from . import _faults
 from ._common import SequenceDone
@@ -28,7 +29,7 @@ def run_sequence_task(
     if mine != software:
         # Same plan, other library releases: other bytes than the manifest's software block claims.
         diff = ", ".join(f"{k} {mine.get(k)} (driver: {v})" for k, v in sorted(software.items()) if mine.get(k) != v)
-        raise RuntimeError(f"worker {socket.gethostname()} has other releases than the driver: {diff}")
+        raise ExternalError(f"worker {socket.gethostname()} has other releases than the driver: {diff}")
     sender = Sender(tracker, index, uuid.uuid4().hex)
     per_shard = plan.frames_per_shard
 

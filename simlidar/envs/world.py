@@ -27,7 +27,7 @@ import numpy as np
 
 from ..mesh import LabelledMesh
 from ..scan import Scanner, first_frame_step, sensor_for
-from ..scenario import FRAME_PERIOD, Network, NetworkFile, Scenario, generate_network
+from ..scenario import FRAME_PERIOD, Network, NetworkFile, Scenario, ScenarioError, generate_network
 from ..sweep import Sweep
 from ..traffic import SumoInputs, TrafficSim, TrafficState, build_inputs
 from ..world import MapLayers, load_map_layers, load_static_world
@@ -134,7 +134,10 @@ class ClosedLoopWorld:
                 break
             if state.time >= self.inputs.warmup + _EGO_WAIT_S:
                 self.end()
-                raise RuntimeError(f"scenario {self.scenario.name}, seed {seed}: SUMO did not insert the ego")
+                raise ScenarioError(
+                    f"scenario {self.scenario.name}, seed {seed}: SUMO did not insert the ego within {_EGO_WAIT_S:g} s "
+                    "of the warm-up (its departure lane stays blocked)"
+                )
         self.route = self._route_path(self.inputs.ego_route, state)
         return self._snapshot(state, scanned.tracks, scan=True)
 

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..dataset import LABEL_NAMES, Dataset, FrameLabels, LabelAccess
+from ..errors import InputError
 from ._visibility import lidar_visibility
 
 __all__ = ["ExportFrame", "dataset_identity", "frame_locations", "map_types", "read_frames"]
@@ -65,7 +66,7 @@ def frame_locations(dataset: Dataset, frames: Sequence[int] | None = None) -> li
     chosen = range(len(dataset)) if frames is None else sorted(set(int(i) for i in frames))
     missing = [i for i in chosen if i not in where]
     if missing:
-        raise ValueError(f"frame {missing[0]} out of range: the dataset has {len(dataset)} frames")
+        raise InputError(f"frame {missing[0]} out of range: the dataset has {len(dataset)} frames")
     return [(i, *where[i]) for i in chosen]
 
 

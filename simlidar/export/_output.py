@@ -8,6 +8,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..errors import InputError
 from ..io import atomic_directory
 
 __all__ = ["ExportResult", "check_target", "output_dir", "write_json"]
@@ -17,9 +18,9 @@ def check_target(out: Path, source: Path, force: bool) -> None:
     """Refuse an --out that exists (unless ``force``) or that overlaps the dataset being read."""
     out_r, src_r = out.resolve(), source.resolve()
     if out_r == src_r or out_r.is_relative_to(src_r) or src_r.is_relative_to(out_r):
-        raise ValueError(f"--out {out} overlaps the dataset {source}: export elsewhere")
+        raise InputError(f"--out {out} overlaps the dataset {source}: export elsewhere")
     if (out.exists() or out.is_symlink()) and not force:
-        raise ValueError(f"--out {out} exists; pass --force to replace it")
+        raise InputError(f"--out {out} exists; pass --force to replace it")
 
 
 @contextlib.contextmanager

@@ -1,10 +1,16 @@
-"""``simlidar export``."""
+"""``simlidar export``.
+
+Each command imports what it runs inside its function: ``--help`` and argument errors answer without
+loading the dataset reader and the exporters.
+"""
 
 from __future__ import annotations
 
 import argparse
 import sys
 from pathlib import Path
+
+from ..errors import UsageError
 
 __all__ = ["add_commands"]
 
@@ -20,7 +26,7 @@ def _cmd_export(args: argparse.Namespace) -> None:
     from .nuscenes import check_version
 
     if args.version is not None and args.format != "nuscenes":
-        raise ValueError(f"--version names a nuScenes release; it does not apply to --format {args.format}")
+        raise UsageError(f"--version names a nuScenes release; it does not apply to --format {args.format}")
     version = args.version or DEFAULT_VERSION
     if args.format == "nuscenes":
         check_version(version)

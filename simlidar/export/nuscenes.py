@@ -21,6 +21,7 @@ import numpy as np
 
 from ..classes import Semantic
 from ..dataset import Dataset
+from ..errors import InputError
 from ..geometry import invert, transform_boxes, transform_vectors, wrap_angle
 from ..world.areas import AreaBit
 from ._frames import ExportFrame, dataset_identity, frame_locations, map_types, read_frames
@@ -415,7 +416,7 @@ def _digest(array: np.ndarray) -> str:
 
 def check_version(version: str) -> None:
     if not version or version in (".", "..", "maps", "samples", "sweeps") or "/" in version or "\\" in version:
-        raise ValueError(f"--version {version!r}: expected a plain directory name such as {DEFAULT_VERSION}")
+        raise InputError(f"--version {version!r}: expected a plain directory name such as {DEFAULT_VERSION}")
 
 
 def export_nuscenes(

@@ -12,6 +12,7 @@ import numpy as np
 
 from .. import __version__
 from ..dataset.format import FORMAT_NAME, FORMAT_VERSION, sequence_dir
+from ..errors import InputError
 from ..scan import sensor_for
 from ..scenario import FRAME_PERIOD, Scenario
 from ..sensor import LidarSpec, spec_to_dict
@@ -28,7 +29,7 @@ __all__ = [
 DEFAULT_FRAMES_PER_SHARD = 50
 
 
-class GenerationError(ValueError):
+class GenerationError(InputError):
     """A generation request that cannot be carried out; nothing has been written."""
 
 

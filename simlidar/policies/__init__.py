@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from importlib.metadata import entry_points
 
+from ..errors import InputError
 from .base import Mission, Policy
 from .planner import Obstacles, RulePlanner, oracle_obstacles
 from .simple import ConstantSpeed, Idle
@@ -38,9 +39,9 @@ def make_policy(name: str, checkpoint: str | None = None, device: str = "cpu") -
     """The policy called ``name``; ``checkpoint`` only for policies that run a model."""
     if name in POLICIES:
         if checkpoint is not None:
-            raise ValueError(f"policy {name!r} takes no --checkpoint (it runs no model)")
+            raise InputError(f"policy {name!r} takes no --checkpoint (it runs no model)")
         return POLICIES[name]()
     found = [e for e in entry_points(group="simlidar.policies") if e.name == name]
     if not found:
-        raise ValueError(f"unknown policy {name!r} (known: {', '.join(policy_names())})")
+        raise InputError(f"unknown policy {name!r} (known: {', '.join(policy_names())})")
     return found[0].load()(checkpoint=checkpoint, device=device)

@@ -14,6 +14,7 @@ from typing import Literal
 
 from ..episode.criteria import Criteria
 from ..episode.events import ScriptedEvent
+from ..errors import InputError
 
 __all__ = [
     "FINE_TYPES",
@@ -45,7 +46,7 @@ FRAME_PERIOD = 0.1
 FUTURE_HORIZON = 3.0
 
 
-class ScenarioError(ValueError):
+class ScenarioError(InputError):
     """A scenario that cannot be run. The message names the file, the key and what was expected."""
 
 

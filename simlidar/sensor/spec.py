@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import InputError
 from ..geometry import make_pose
 from .rangeimage import column_azimuths
 
@@ -29,7 +30,7 @@ __all__ = [
 ]
 
 
-class SpecError(ValueError):
+class SpecError(InputError):
     """A sensor specification that cannot be used; the message names the source and the key."""
 
 

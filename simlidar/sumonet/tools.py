@@ -17,10 +17,12 @@ import shutil
 import subprocess
 from pathlib import Path
 
+from ..errors import ExternalError
+
 __all__ = ["SumoToolError", "replace_generated_header", "run_tool", "tool_path"]
 
 
-class SumoToolError(RuntimeError):
+class SumoToolError(ExternalError):
     """A SUMO tool failed; the message holds its command line and what it printed."""
 
 

@@ -1,4 +1,8 @@
-"""``simlidar view``."""
+"""``simlidar view``.
+
+Each command imports what it runs inside its function: ``--help`` and argument errors answer without
+loading rerun.
+"""
 
 from __future__ import annotations
 
@@ -8,24 +12,26 @@ import sys
 import time
 from pathlib import Path
 
+from ..errors import UsageError
+
 __all__ = ["add_commands"]
 
 
 def _check_save(path: str) -> Path:
     out = Path(path)
     if out.suffix.lower() != ".rrd":
-        raise ValueError(f"--save must name a .rrd file, got '{out}'")
+        raise UsageError(f"--save must name a .rrd file, got '{out}'")
     if not out.parent.is_dir():
-        raise ValueError(f"--save directory does not exist: {out.parent}")
+        raise UsageError(f"--save directory does not exist: {out.parent}")
     if out.is_dir():
-        raise ValueError(f"--save names a directory: {out}")
+        raise UsageError(f"--save names a directory: {out}")
     return out
 
 
 def _check_display() -> None:
     """A spawned viewer needs a screen; without one rerun only fails after a 10 s connection timeout."""
     if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-        raise RuntimeError("no display to spawn a viewer on (DISPLAY, WAYLAND_DISPLAY unset): use --save or --connect")
+        raise UsageError("no display to spawn a viewer on (DISPLAY, WAYLAND_DISPLAY unset): use --save or --connect")
 
 
 def _cmd_view(args: argparse.Namespace) -> None:
@@ -38,11 +44,11 @@ def _cmd_view(args: argparse.Namespace) -> None:
     try:
         require_rerun()  # before the dataset is read: a missing extra is the first thing to hear of
     except ImportError as exc:
-        raise RuntimeError(str(exc)) from None  # the CLI's one-line error (main catches RuntimeError)
+        raise UsageError(str(exc)) from None  # the extra is missing: the CLI's one-line error
     dataset = datasets.open(args.dir)  # DatasetError (a ValueError) names the file
     n = dataset.num_sequences
     if not 0 <= args.sequence < n:
-        raise ValueError(f"--sequence {args.sequence} out of range: {args.dir} has {n} sequence(s) (0 .. {n - 1})")
+        raise UsageError(f"--sequence {args.sequence} out of range: {args.dir} has {n} sequence(s) (0 .. {n - 1})")
     name = f"{dataset.path.name} sequence {args.sequence}"
     start = time.perf_counter()
     if out is not None:

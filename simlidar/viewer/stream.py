@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ..errors import InputError
 from ..io import _umask
 from . import scene
 
@@ -134,10 +135,10 @@ def log_sequence(
     """
     rr = require_rerun()
     if not 0 <= sequence < dataset.num_sequences:
-        raise ValueError(f"sequence {sequence} out of range: the dataset has {dataset.num_sequences} sequences")
+        raise InputError(f"sequence {sequence} out of range: the dataset has {dataset.num_sequences} sequences")
     indices = dataset.sequence_frames(sequence)
     if not len(indices):
-        raise ValueError(f"sequence {sequence} has no frames")
+        raise InputError(f"sequence {sequence} has no frames")
     rec = recording
     _log_static(rec, dataset, indices)
     path: list[np.ndarray] = []

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import InputError
 from .polygons import offset_polyline
 
 __all__ = ["LaneKind", "LaneShape", "NetworkError", "RoadNetwork", "RoadSide", "read_network"]
@@ -25,7 +26,7 @@ __all__ = ["LaneKind", "LaneShape", "NetworkError", "RoadNetwork", "RoadSide", "
 _RAIL_CLASSES = frozenset({"rail", "rail_urban", "rail_electric", "rail_fast", "cable_car", "subway"})
 
 
-class NetworkError(ValueError):
+class NetworkError(InputError):
     """A network file that cannot be used; the message names the file."""
 
 

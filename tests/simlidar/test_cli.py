@@ -5,6 +5,7 @@ import pytest
 import trimesh
 
 from simlidar.cli import main
+from simlidar.errors import ExternalError, InputError
 
 
 @pytest.fixture
@@ -101,3 +102,31 @@ def test_help_on_every_subcommand(capsys):
             main([command, "--help"])
         assert info.value.code == 0
         assert command in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("error", [ValueError("a bug"), RuntimeError("a bug"), KeyError("a bug")])
+def test_a_bug_shows_its_traceback_not_a_one_line_error(monkeypatch, box_file, error, capsys):
+    import simlidar.cli
+
+    def broken(args):
+        raise error
+
+    monkeypatch.setattr(simlidar.cli, "_cmd_scan", broken)
+    with pytest.raises(type(error), match="a bug"):
+        main(["scan", str(box_file), "--sensor", "os1-64", "--out", "x.npz"])
+    assert "error:" not in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    "error", [InputError("bad input"), ExternalError("netgenerate said no"), FileNotFoundError("no such file: x")]
+)
+def test_bad_input_and_outside_failures_are_one_line(monkeypatch, box_file, error, capsys):
+    import simlidar.cli
+
+    def failing(args):
+        raise error
+
+    monkeypatch.setattr(simlidar.cli, "_cmd_scan", failing)
+    assert main(["scan", str(box_file), "--sensor", "os1-64", "--out", "x.npz"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("simlidar scan: error: ")
