@@ -9,6 +9,7 @@ import sys
 import pytest
 
 from mvfusenet.cli import main
+from simlidar.errors import InputError
 
 KEYS = {"config", "temporal", "backbone", "strategy", "params", "macs", "latency_ms", "device"}
 
@@ -54,3 +55,22 @@ def test_bench_backward_pass(capsys):
     assert main(args) == 0
     row = json.loads(capsys.readouterr().out)
     assert set(row) == KEYS | {"pass"} and row["pass"] == "forward+backward"
+
+
+@pytest.mark.parametrize("error", [ValueError("a bug"), RuntimeError("a bug")])
+def test_a_bug_shows_its_traceback(monkeypatch, error, capsys):
+    import mvfusenet.cli
+
+    def broken(args):
+        raise error
+
+    monkeypatch.setattr(mvfusenet.cli, "_bench", broken)
+    with pytest.raises(type(error), match="a bug"):
+        mvfusenet.cli.main(["bench", "--config", "tiny"])
+
+    def refusing(args):
+        raise InputError("bad input")
+
+    monkeypatch.setattr(mvfusenet.cli, "_bench", refusing)
+    assert mvfusenet.cli.main(["bench", "--config", "tiny"]) == 2
+    assert capsys.readouterr().err.strip() == "mvfusenet: error: bad input"
