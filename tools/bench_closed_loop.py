@@ -4,7 +4,8 @@
 
 One step is what ``DriveEnv.step`` does: the ego's action through the kinematic bicycle into SUMO,
 SUMO's 0.1 s, the actors' meshes, one LiDAR sweep with every effect, and the observation (range
-image, ego state, pose, map raster). The ego follows its route at the speed limit (the
+image, ego state, pose, map raster). Resets are timed apart: by default, and with ``replay=True`` (every
+warm-up state read, as dataset generation reads them). The ego follows its route at the speed limit (the
 ``constant-speed`` policy, whose own cost is negligible); an episode that ends is reset, outside
 the timing. Then the whole suite runs with the oracle planner, one episode per scenario, timed as
 ``simlidar closed-loop suite --policy planner`` runs it. Prints one JSON line.
@@ -50,6 +51,15 @@ def main() -> None:
             episodes += 1
     env.close()
     steps_per_s = timed / seconds
+    reset_s = {}
+    for replay in (False, True):
+        renv = DriveEnv(None, threads=args.threads, replay=replay)
+        renv.reset(seed=0)  # the world is built here, outside the timing
+        t0 = time.perf_counter()
+        for seed in (1, 2, 3):
+            renv.reset(seed=seed)
+        reset_s[replay] = (time.perf_counter() - t0) / 3
+        renv.close()
 
     t0 = time.perf_counter()
     planner = make_policy("planner")
@@ -58,7 +68,8 @@ def main() -> None:
     passed = sum(r.passed for rs in results.values() for r in rs)
     print(json.dumps({
         "scenario": "urban-grid", "steps": timed, "episodes": episodes, "steps_per_s": round(steps_per_s, 1),
-        "x_real_time": round(steps_per_s / 10.0, 2), "suite_scenarios": len(results), "suite_passed": passed,
+        "x_real_time": round(steps_per_s / 10.0, 2), "reset_s": round(reset_s[False], 2),
+        "reset_replay_s": round(reset_s[True], 2), "suite_scenarios": len(results), "suite_passed": passed,
         "suite_planner_s": round(suite_s, 1),
     }))  # fmt: skip
 
