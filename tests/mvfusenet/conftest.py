@@ -12,6 +12,7 @@ velocities, point counts and a map with simlidar.world's five layers follow.
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -25,7 +26,8 @@ from simlidar.geometry import invert, pose_from_xyz_yaw, transform_boxes, transf
 from simlidar.sensor import load_spec
 from simlidar.world import MAP_LAYERS
 
-torch.set_num_threads(2)
+# two threads, or one per xdist worker (tests/conftest.py): the workers share the cores
+torch.set_num_threads(1 if os.environ.get("PYTEST_XDIST_WORKER") else 2)
 
 SENSOR = load_spec("hdl32e")  # the nuScenes sensor: 32 beams, +10.67 .. -30.67 deg, 1085 columns
 ELEVATION = SENSOR.elevation.copy()

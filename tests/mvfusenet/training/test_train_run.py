@@ -15,6 +15,10 @@ import torch
 from mvfusenet.checkpoint import load_checkpoint
 from mvfusenet.training import TrainOptions, read_metrics, train
 
+THREADS = 1 if os.environ.get("PYTEST_XDIST_WORKER") else 2  # one per xdist worker: the workers share the cores
+# the tests of the `straight` run: on one xdist worker (--dist loadgroup), which trains it once
+STRAIGHT = pytest.mark.xdist_group("train-straight")
+
 
 @pytest.fixture(scope="module")
 def cache(tmp_path_factory) -> Path:
@@ -24,7 +28,7 @@ def cache(tmp_path_factory) -> Path:
 def _options(sensor_dataset, ideal_dataset, out, cache, **changes) -> TrainOptions:
     base = dict(
         data=(sensor_dataset,), val=ideal_dataset, out=out, config="tiny", steps=6, batch_size=2,
-        val_frames=4, checkpoint_every=2, workers=1, cache=cache, quiet=True, threads=2,
+        val_frames=4, checkpoint_every=2, workers=1, cache=cache, quiet=True, threads=THREADS,
     )  # fmt: skip
     return TrainOptions(**(base | changes))
 
@@ -51,6 +55,7 @@ def straight(sensor_dataset, ideal_dataset, cache, tmp_path_factory):
     return out, summary
 
 
+@STRAIGHT
 def test_a_run_writes_its_logs_and_checkpoints(straight):
     out, summary = straight
     assert summary.step == 6 and not summary.interrupted
@@ -70,6 +75,7 @@ def test_a_run_writes_its_logs_and_checkpoints(straight):
     torch.load(out / "last.pt", weights_only=True)
 
 
+@STRAIGHT
 @pytest.mark.parametrize("stop", [2, 5])  # inside the first phase, and at the phase boundary
 def test_interrupted_and_resumed_equals_uninterrupted(straight, sensor_dataset, ideal_dataset, cache, tmp_path, stop):
     out = tmp_path / "run"
@@ -166,6 +172,7 @@ def test_bad_input_one_line_and_nothing_written(sensor_dataset, ideal_dataset, o
         assert not out.exists()
 
 
+@STRAIGHT
 def test_resume_with_other_options_is_refused(straight, sensor_dataset, ideal_dataset, cache, tmp_path):
     out = tmp_path / "run"
     shutil.copytree(straight[0], out)

@@ -12,6 +12,8 @@ from simlidar.generate import GenerationError
 
 pytest.importorskip("ray")
 
+pytestmark = pytest.mark.xdist_group("ray")  # one xdist worker runs them all, on the module's one local Ray
+
 
 def contents(root: Path) -> dict[str, bytes]:
     """Every file under ``root``, by relative path: what byte-identity compares."""
