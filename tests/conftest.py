@@ -25,23 +25,26 @@ if XDIST_WORKER:
     os.environ["MKL_NUM_THREADS"] = "1"
 
 
-# The slowest tests (a few seconds to half a minute each on 2 cores), slowest first. Under xdist they
-# are scheduled first, so that the two workers finish together instead of one waiting on a long test
-# picked up at the end; without xdist the order is the files' own.
+# The slowest tests and xdist groups (ten seconds to a minute each on one core), slowest first. Under
+# xdist they are scheduled first (--no-loadscope-reorder keeps this order), so that the two workers
+# finish together instead of one waiting on a long test picked up at the end; without xdist the order
+# is the files' own.
+_CHECK_ENV = "tests/simlidar/envs/test_drive_env.py::test_check_env_passes_for_every_registered_id[simlidar/"
 SLOW_FIRST = (
-    "tests/simlidar/envs/test_drive_env.py::test_check_env_passes_for_every_registered_id[simlidar/LargeArea",
+    _CHECK_ENV + "LargeArea",
     "tests/mvfusenet/report/test_report.py::test_report_from_the_model_and_from_predictions",
+    _CHECK_ENV + "Arterial",
     "tests/mvfusenet/studies/test_ablate.py::test_strategy_study_on_the_tiny_config",
+    _CHECK_ENV + "RandomTown",
     "tests/mvfusenet/training/test_train_run.py::test_ddp_on_two_cpu_processes_then_resumed_on_one",
     "tests/mvfusenet/evaluation/test_eval_cli.py",
-    "tests/simlidar/envs/test_drive_env.py::test_check_env_passes_for_every_registered_id[simlidar/RandomTown",
-    "tests/simlidar/envs/test_drive_env.py::test_check_env_passes_for_every_registered_id[simlidar/Arterial",
-    "tests/simlidar/envs/test_drive_env.py::test_check_env_passes_for_every_registered_id",
+    "tests/simlidar/distributed/test_generate_on_ray.py",
+    "tests/mvfusenet/training/test_train_run.py",
+    _CHECK_ENV,
     "tests/mvfusenet/evaluation/test_predictions_and_score.py::test_malformed_files_are_refused_with_one_line",
     "tests/mvfusenet/test_mvf_overfit.py",
     "tests/simlidar/dataset/test_dataset_files.py",
     "tests/mvfusenet/policy/test_model_policy.py",
-    "tests/mvfusenet/training/test_train_run.py",
 )
 
 

@@ -9,7 +9,12 @@ import simlidar.envs
 from simlidar.envs import DriveEnv, MetaAction, env_ids, make_vector_env
 
 
-@pytest.mark.parametrize("env_id", sorted(env_ids()))
+# A scenario's two ids (continuous and meta actions) in one xdist group: one worker checks both, and the
+# second reuses the network, static world and map the first built (simlidar.envs.world keeps them per process).
+@pytest.mark.parametrize(
+    "env_id",
+    [pytest.param(i, marks=pytest.mark.xdist_group(f"env:{s}")) for i, s in sorted(env_ids().items())],
+)
 def test_check_env_passes_for_every_registered_id(env_id):
     env = gym.make(env_id, render_mode="rgb_array", oracle_objects=True, oracle_points=True, points=True)
     try:
