@@ -36,8 +36,7 @@ def test_report_from_the_model_and_from_predictions(run, ideal_dataset, tmp_path
     pred = tmp_path / "p.parquet"
     proc = _cli("eval", "--data", str(ideal_dataset), "--checkpoint", str(run), "--predictions", str(pred), "--quiet")
     assert proc.returncode == 0, proc.stderr[-2000:]
-    proc = _cli("report", str(run), "--data", str(ideal_dataset), "--out", str(b), "--frames", "2", "--predictions",
-                str(pred))  # fmt: skip
+    proc = _cli("report", str(run), "--data", str(ideal_dataset), "--out", str(b), "--predictions", str(pred))
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert json.loads((a / "metrics.json").read_text()) == json.loads((b / "metrics.json").read_text())
 
