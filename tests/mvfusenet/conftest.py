@@ -13,12 +13,14 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 import pytest
 import torch
 
+import mvfusenet.cli
 from mvfusenet.data import FrameArrays, SweepArrays
 from simlidar.classes import Semantic
 from simlidar.dataset import FrameLabels
@@ -208,3 +210,33 @@ def make_frames_fixture():
 @pytest.fixture(scope="session")
 def elevation() -> np.ndarray:
     return ELEVATION.copy()
+
+
+@dataclass(frozen=True)
+class CliResult:
+    """What one ``mvfusenet`` command did: its exit status and what it printed."""
+
+    returncode: int
+    stdout: str
+    stderr: str
+
+
+@pytest.fixture
+def mvf_cli(capsys) -> Callable[..., CliResult]:
+    """Run ``mvfusenet ARGS...`` in this process (a fresh interpreter pays torch's import, seconds a
+    call on 2 cores); an argparse error's exit is caught as its status. One test in test_mvf_cli.py
+    runs the real ``python -m mvfusenet.cli`` to cover the entry point."""
+
+    def run(*args) -> CliResult:
+        capsys.readouterr()  # what the test printed before
+        threads = torch.get_num_threads()  # --threads sets the process's; the worker keeps its own
+        try:
+            code = mvfusenet.cli.main([str(a) for a in args])
+        except SystemExit as exc:  # argparse's usage errors
+            code = exc.code if isinstance(exc.code, int) else int(exc.code is not None)
+        finally:
+            torch.set_num_threads(threads)
+        out = capsys.readouterr()
+        return CliResult(code, out.out, out.err)
+
+    return run

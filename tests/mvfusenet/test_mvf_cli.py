@@ -39,13 +39,20 @@ def test_bench_variant_flags(capsys):
         ["bench", "--temporal", "range"],
         ["bench", "--repeats", "0"],
         ["bench", "--all-variants", "--temporal", "rv"],
-        ["frobnicate"],
     ],
 )
-def test_bad_arguments_one_line_nonzero(args):
-    proc = subprocess.run([sys.executable, "-m", "mvfusenet.cli", *args], capture_output=True, text=True, check=False)
+def test_bad_arguments_one_line_nonzero(args, mvf_cli):
+    proc = mvf_cli(*args)
     assert proc.returncode == 2
     assert proc.stdout == ""
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("mvfusenet: error:"), proc.stderr
+
+
+def test_the_installed_command_refuses_an_unknown_subcommand():
+    """The real entry point, in a fresh interpreter (the other tests call main in-process)."""
+    proc = subprocess.run([sys.executable, "-m", "mvfusenet.cli", "frobnicate"], capture_output=True, text=True)
+    assert proc.returncode == 2 and proc.stdout == ""
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("mvfusenet: error:"), proc.stderr
 

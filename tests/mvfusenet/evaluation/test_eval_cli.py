@@ -5,8 +5,6 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import subprocess
-import sys
 
 import pytest
 import torch
@@ -20,10 +18,6 @@ from mvfusenet.model import MVFuseNet
 TINY = get_config("tiny")
 
 
-def _cli(*args):
-    return subprocess.run([sys.executable, "-m", "mvfusenet.cli", *args], capture_output=True, text=True, check=False)
-
-
 @pytest.fixture(scope="module")
 def checkpoint(sensor_dataset, tmp_path_factory):
     import simlidar.dataset
@@ -35,10 +29,10 @@ def checkpoint(sensor_dataset, tmp_path_factory):
     return path
 
 
-def test_eval_writes_the_documented_json_and_every_full_window(checkpoint, sensor_dataset, tmp_path):
+def test_eval_writes_the_documented_json_and_every_full_window(checkpoint, sensor_dataset, tmp_path, mvf_cli):
     out, pred = tmp_path / "m.json", tmp_path / "p.parquet"
     args = ["eval", "--data", str(sensor_dataset), "--checkpoint", str(checkpoint), "--workers", "0", "--quiet"]
-    proc = _cli(*args, "--json", str(out), "--predictions", str(pred))
+    proc = mvf_cli(*args, "--json", str(out), "--predictions", str(pred))
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert "AP (%)" in proc.stdout and "constant velocity" in proc.stdout
     payload = json.loads(out.read_text())
@@ -54,12 +48,12 @@ def test_eval_writes_the_documented_json_and_every_full_window(checkpoint, senso
     assert len(p.header.frames) == payload["frames"] and p.header.checkpoint == str(checkpoint)
     # the file re-scores to the same numbers
     again = tmp_path / "again.json"
-    proc = _cli("score", "--data", str(sensor_dataset), "--predictions", str(pred), "--json", str(again))
+    proc = mvf_cli("score", "--data", str(sensor_dataset), "--predictions", str(pred), "--json", str(again))
     assert proc.returncode == 0, proc.stderr
     assert json.loads(again.read_text())["classes"] == payload["classes"]
 
 
-def test_bad_checkpoints_and_datasets(checkpoint, sensor_dataset, tmp_path):
+def test_bad_checkpoints_and_datasets(checkpoint, sensor_dataset, tmp_path, mvf_cli):
     garbage = tmp_path / "garbage.pt"
     garbage.write_bytes(b"not a checkpoint")
     rows64 = tmp_path / "rows64.pt"
@@ -73,8 +67,8 @@ def test_bad_checkpoints_and_datasets(checkpoint, sensor_dataset, tmp_path):
         (["--checkpoint", str(checkpoint), "--json", str(tmp_path / "no" / "m.json")], "does not exist"),
     ]
     for extra, message in cases:
-        proc = _cli("eval", "--data", str(sensor_dataset), "--quiet", *extra)
+        proc = mvf_cli("eval", "--data", str(sensor_dataset), "--quiet", *extra)
         lines = proc.stderr.strip().splitlines()
         assert proc.returncode == 2 and len(lines) == 1 and message in lines[0], (extra, proc.stderr)
-    proc = _cli("eval", "--data", str(tmp_path / "nope"), "--checkpoint", str(checkpoint))
+    proc = mvf_cli("eval", "--data", str(tmp_path / "nope"), "--checkpoint", str(checkpoint))
     assert proc.returncode == 2 and "no such dataset" in proc.stderr

@@ -4,8 +4,6 @@ files that do not fit are refused with a one-line error naming the culprit, and 
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 from dataclasses import replace
 
 import numpy as np
@@ -86,11 +84,10 @@ def test_ground_truth_scores_100_and_zero_l2(truth_file):
         assert c["detections"] == c["gt"]
 
 
-def test_score_cli_prints_table_and_writes_json(truth_file, tmp_path):
+def test_score_cli_prints_table_and_writes_json(truth_file, tmp_path, mvf_cli):
     ds, _, path = truth_file
     out = tmp_path / "m.json"
-    cmd = [sys.executable, "-m", "mvfusenet.cli", "score", "--data", str(ds.path), "--predictions", str(path)]
-    proc = subprocess.run([*cmd, "--json", str(out)], capture_output=True, text=True, check=False)
+    proc = mvf_cli("score", "--data", ds.path, "--predictions", path, "--json", out)
     assert proc.returncode == 0, proc.stderr
     assert "vehicle" in proc.stdout and "100.0" in proc.stdout and "constant velocity" in proc.stdout
     payload = json.loads(out.read_text())
@@ -131,13 +128,12 @@ def _set_row(column: str, row: int, value):
         (None, lambda m: m.update(horizon=40), "type"),
     ],
 )
-def test_malformed_files_are_refused_with_one_line(truth_file, tmp_path, change_table, change_meta, message):
+def test_malformed_files_are_refused_with_one_line(truth_file, tmp_path, change_table, change_meta, message, mvf_cli):
     ds, _, path = truth_file
     bad = tmp_path / "bad.parquet"
     _rewrite(path, bad, change_table, change_meta)
     out = tmp_path / "m.json"
-    cmd = [sys.executable, "-m", "mvfusenet.cli", "score", "--data", str(ds.path), "--predictions", str(bad)]
-    proc = subprocess.run([*cmd, "--json", str(out)], capture_output=True, text=True, check=False)
+    proc = mvf_cli("score", "--data", ds.path, "--predictions", bad, "--json", out)
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("mvfusenet: error:") and message in lines[0], proc.stderr

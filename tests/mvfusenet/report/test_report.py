@@ -4,8 +4,6 @@ model or from eval's predictions file (the same metrics either way)."""
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 
 import pytest
 
@@ -20,13 +18,9 @@ def run(sensor_dataset, ideal_dataset, tmp_path_factory):
     return out
 
 
-def _cli(*args):
-    return subprocess.run([sys.executable, "-m", "mvfusenet.cli", *args], capture_output=True, text=True, check=False)
-
-
-def test_report_from_the_model_and_from_predictions(run, ideal_dataset, tmp_path):
+def test_report_from_the_model_and_from_predictions(run, ideal_dataset, tmp_path, mvf_cli):
     a, b = tmp_path / "a", tmp_path / "b"
-    proc = _cli("report", str(run), "--data", str(ideal_dataset), "--out", str(a), "--frames", "2", "--quiet")
+    proc = mvf_cli("report", str(run), "--data", str(ideal_dataset), "--out", str(a), "--frames", "2", "--quiet")
     assert proc.returncode == 0, proc.stderr[-2000:]
     text = (a / "report.md").read_text()
     assert "learning_curves.png" in text and "**vehicle**" in text and "cv L2 3 s" in text
@@ -34,14 +28,15 @@ def test_report_from_the_model_and_from_predictions(run, ideal_dataset, tmp_path
     assert len(frames) == 2 and all(f.name in text for f in frames)
     assert (a / "learning_curves.png").stat().st_size > 10_000
     pred = tmp_path / "p.parquet"
-    proc = _cli("eval", "--data", str(ideal_dataset), "--checkpoint", str(run), "--predictions", str(pred), "--quiet")
+    proc = mvf_cli("eval", "--data", ideal_dataset, "--checkpoint", run, "--predictions", pred, "--quiet")
     assert proc.returncode == 0, proc.stderr[-2000:]
-    proc = _cli("report", str(run), "--data", str(ideal_dataset), "--out", str(b), "--predictions", str(pred))
+    proc = mvf_cli("report", str(run), "--data", str(ideal_dataset), "--out", str(b), "--frames", "2", "--predictions",
+                   str(pred))  # fmt: skip
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert json.loads((a / "metrics.json").read_text()) == json.loads((b / "metrics.json").read_text())
 
 
-def test_report_refuses_what_is_not_a_run(tmp_path, ideal_dataset):
-    proc = _cli("report", str(tmp_path), "--data", str(ideal_dataset), "--out", str(tmp_path / "r"))
+def test_report_refuses_what_is_not_a_run(tmp_path, ideal_dataset, mvf_cli):
+    proc = mvf_cli("report", str(tmp_path), "--data", str(ideal_dataset), "--out", str(tmp_path / "r"))
     assert proc.returncode == 2 and "no best.pt or last.pt" in proc.stderr
     assert not (tmp_path / "r").exists()

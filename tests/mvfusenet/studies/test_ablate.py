@@ -4,8 +4,6 @@ JSON and plot; a rerun resumes (a finished variant is not trained again)."""
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 
 from mvfusenet.studies.ablate import study_rows
 
@@ -17,12 +15,12 @@ def test_study_rows_follow_the_paper():
     assert {v.backbone for v, _ in study_rows("temporal-views")} == {"bev"}
 
 
-def test_strategy_study_on_the_tiny_config(sensor_dataset, ideal_dataset, tmp_path):
+def test_strategy_study_on_the_tiny_config(sensor_dataset, ideal_dataset, tmp_path, mvf_cli):
     out = tmp_path / "study"
-    cmd = [sys.executable, "-m", "mvfusenet.cli", "ablate", "--study", "strategy", "--data", str(sensor_dataset),
+    cmd = ["ablate", "--study", "strategy", "--data", str(sensor_dataset),
            "--val", str(ideal_dataset), "--out", str(out), "--config", "tiny", "--steps", "3", "--batch-size", "2",
            "--val-frames", "2", "--workers", "0", "--cache", str(tmp_path / "cache"), "--quiet"]  # fmt: skip
-    proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    proc = mvf_cli(*cmd)
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert "One Shot" in proc.stdout and "Sequential" in proc.stdout
     payload = json.loads((out / "strategy.json").read_text())
@@ -34,6 +32,6 @@ def test_strategy_study_on_the_tiny_config(sensor_dataset, ideal_dataset, tmp_pa
     assert (out / "strategy.png").stat().st_size > 0 and "| One Shot |" in (out / "strategy.md").read_text()
     # a rerun finds both variants finished and only re-evaluates them
     first = (out / "temporal-both_backbone-both_one-shot" / "last.pt").stat().st_mtime_ns
-    proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    proc = mvf_cli(*cmd)
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert (out / "temporal-both_backbone-both_one-shot" / "last.pt").stat().st_mtime_ns == first

@@ -146,7 +146,7 @@ def other_version(sensor_dataset, tmp_path_factory) -> Path:
     ],
 )
 def test_bad_input_one_line_and_nothing_written(sensor_dataset, ideal_dataset, other_version, cache, tmp_path, case,
-                                                message):  # fmt: skip
+                                                message, mvf_cli):  # fmt: skip
     out = tmp_path / "run"
     data, more = sensor_dataset, ["--steps", "2"]
     if case == "version":
@@ -164,7 +164,7 @@ def test_bad_input_one_line_and_nothing_written(sensor_dataset, ideal_dataset, o
     elif case == "resume-nothing":
         more += ["--resume"]
     args = _train_args(data, ideal_dataset, out, cache, *more)
-    proc = _cli(*args)
+    proc = mvf_cli(*args)
     assert proc.returncode == 2, proc.stderr
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("mvfusenet: error:") and message in lines[0], proc.stderr
@@ -173,9 +173,9 @@ def test_bad_input_one_line_and_nothing_written(sensor_dataset, ideal_dataset, o
 
 
 @STRAIGHT
-def test_resume_with_other_options_is_refused(straight, sensor_dataset, ideal_dataset, cache, tmp_path):
+def test_resume_with_other_options_is_refused(straight, sensor_dataset, ideal_dataset, cache, tmp_path, mvf_cli):
     out = tmp_path / "run"
     shutil.copytree(straight[0], out)
-    proc = _cli(*_train_args(sensor_dataset, ideal_dataset, out, cache, "--steps", "8", "--resume", "--lr", "0.01"))
+    proc = mvf_cli(*_train_args(sensor_dataset, ideal_dataset, out, cache, "--steps", "8", "--resume", "--lr", "0.01"))
     assert proc.returncode == 2
     assert "was started with other lr, steps" in proc.stderr and proc.stderr.count("\n") == 1

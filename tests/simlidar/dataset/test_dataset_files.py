@@ -55,9 +55,9 @@ def test_killed_run_resumes_to_the_same_bytes(tmp_path, tiny_scenario, world_cac
     assert digest(out) == digest(sensor_dataset)
 
 
-def test_rerun_of_a_finished_dataset_changes_nothing(tmp_path, make_dataset):
+def test_rerun_of_a_finished_dataset_changes_nothing(tmp_path, make_dataset, sensor_dataset):
     out = tmp_path / "twice"
-    make_dataset(out)
+    shutil.copytree(sensor_dataset, out)  # a finished dataset of make_dataset's plan, without generating another
     before = digest(out)
     make_dataset(out)
     assert digest(out) == before
