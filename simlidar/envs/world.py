@@ -2,9 +2,10 @@
 
 The road network, static world mesh and map layers are made once per process and scenario network;
 the LiDAR (its Embree BVH) and actor meshes when the world is created, and reused by every episode.
-An episode only writes fresh SUMO inputs for its seed (a fraction of a second) and runs them: it
-keeps the scenario's network and static world (the scenario's own seed makes them) and varies the
-rest with the episode seed: traffic, the ego's random route, sensor effects.
+An episode only writes fresh SUMO inputs for its seed (a fraction of a second; kept for the world's
+last few seeds, as a seed's inputs never change) and runs them: it keeps the scenario's network and
+static world (the scenario's own seed makes them) and varies the rest with the episode seed: traffic,
+the ego's random route, sensor effects.
 
 libsumo holds one simulation per process, so one episode runs per process at a time: worlds may
 coexist, and starting an episode in one ends the episode another was running; that one's next
@@ -16,6 +17,7 @@ from __future__ import annotations
 
 import atexit
 import functools
+import itertools
 import shutil
 import tempfile
 from collections.abc import Callable
@@ -39,6 +41,11 @@ _running: ClosedLoopWorld | None = None  # the world whose episode holds this pr
 
 # An ego SUMO has not inserted by then (its departure lane blocked) ends the reset with an error.
 _EGO_WAIT_S = 10.0
+# SUMO inputs kept per process, by episode: an episode's inputs are a pure function of its scenario and
+# seed (SUMO writes nothing into them), and checkers and tests reset to the same few seeds again and
+# again, from the envs of one scenario (its continuous and meta-action ids).
+_KEPT_INPUTS = 8
+_inputs: dict[Scenario, SumoInputs] = {}  # the most recently used last
 
 
 @dataclass(frozen=True, eq=False)
@@ -51,21 +58,26 @@ class Snapshot:
     sweep: Sweep | None
 
 
-_PARTS_DIR: Path | None = None  # networks of the cached static parts, removed when the process exits
+_PARTS_DIR: Path | None = None  # networks and SUMO inputs kept by this process, removed when it exits
+_names = itertools.count()  # of the files and directories in it
+
+
+def _parts_dir() -> Path:
+    global _PARTS_DIR
+    if _PARTS_DIR is None:
+        _PARTS_DIR = Path(tempfile.mkdtemp(prefix="simlidar-env-parts-"))
+        atexit.register(shutil.rmtree, _PARTS_DIR, ignore_errors=True)
+    return _PARTS_DIR
 
 
 @functools.lru_cache(maxsize=8)
 def _static_parts(network: Network, seed: int, cache_dir: str | Path | None) -> tuple[Path, LabelledMesh, MapLayers]:
     """(network file, static world mesh, map layers) of a scenario's network, made once per process:
     every env of the same scenario (its continuous and meta-action ids, a test's many envs) shares them."""
-    global _PARTS_DIR
     if isinstance(network, NetworkFile):
         path = network.path
     else:
-        if _PARTS_DIR is None:
-            _PARTS_DIR = Path(tempfile.mkdtemp(prefix="simlidar-env-networks-"))
-            atexit.register(shutil.rmtree, _PARTS_DIR, ignore_errors=True)
-        path = _PARTS_DIR / f"network-{len(list(_PARTS_DIR.iterdir()))}.net.xml"
+        path = _parts_dir() / f"network-{next(_names)}.net.xml"
         generate_network(network, seed, path)
     world = load_static_world(path, seed=seed, cache_dir=cache_dir)
     return path, world.mesh, load_map_layers(path, cache_dir=cache_dir)
@@ -86,19 +98,13 @@ class ClosedLoopWorld:
         self.scenario = scenario
         self.ideal = ideal
         self.replay = replay
-        self._tmp = Path(tempfile.mkdtemp(prefix="simlidar-env-"))
-        try:
-            self.network, mesh, self.map = _static_parts(scenario.network, scenario.seed, cache_dir)
-            self.spec = sensor_for(scenario)
-            self.scanner = Scanner(self.spec, mesh, scenario, ideal=ideal, threads=threads, cache_dir=cache_dir)
-        except BaseException:
-            shutil.rmtree(self._tmp, ignore_errors=True)
-            raise
+        self.network, mesh, self.map = _static_parts(scenario.network, scenario.seed, cache_dir)
+        self.spec = sensor_for(scenario)
+        self.scanner = Scanner(self.spec, mesh, scenario, ideal=ideal, threads=threads, cache_dir=cache_dir)
         self.sim: TrafficSim | None = None
         self.preempted = False
         self.inputs: SumoInputs | None = None
         self.route: RoutePath | None = None
-        self._episode = 0
 
     # -- episodes ------------------------------------------------------------------------------
 
@@ -110,13 +116,7 @@ class ClosedLoopWorld:
         if other is not None and other is not self:
             other.end()
             other.preempted = True
-        self._episode += 1
-        directory = self._tmp / f"episode-{self._episode}"
-        # SUMO's own collision handling would take the parties out of the simulation: here the env
-        # detects collisions itself (boxes), and SUMO only warns
-        sumo = replace(self.scenario.sumo, collision_action="warn")
-        episode = replace(self.scenario.with_seed(seed), network=NetworkFile(self.network), sumo=sumo)
-        self.inputs = build_inputs(episode, directory)
+        self.inputs = self._inputs_for(seed)
         self.sim = TrafficSim(self.inputs)
         _running, self.preempted = self, False
         self.scanner.begin(seed, self.inputs.warmup)
@@ -160,26 +160,37 @@ class ClosedLoopWorld:
             raise RuntimeError("no episode running: call begin() first")
 
     def end(self) -> None:
-        """Stop the running episode, if any (SUMO closed, its inputs deleted)."""
+        """Stop the running episode, if any (SUMO closed; its inputs stay among the kept ones)."""
         global _running
         if self.sim is not None:
             self.sim.close()
             self.sim = None
         if _running is self:
             _running = None
-        if self.inputs is not None:
-            shutil.rmtree(self.inputs.directory, ignore_errors=True)
-            self.inputs = None
+        self.inputs = None
 
     def close(self) -> None:
         self.end()
-        shutil.rmtree(self._tmp, ignore_errors=True)
 
     @property
     def ego_id(self) -> str:
         return self.scenario.ego.id
 
     # -- internals -----------------------------------------------------------------------------
+
+    def _inputs_for(self, seed: int) -> SumoInputs:
+        """The SUMO inputs of an episode of ``seed``: kept ones, or written now (the oldest kept go)."""
+        # SUMO's own collision handling would take the parties out of the simulation: here the env
+        # detects collisions itself (boxes), and SUMO only warns
+        sumo = replace(self.scenario.sumo, collision_action="warn")
+        episode = replace(self.scenario.with_seed(seed), network=NetworkFile(self.network), sumo=sumo)
+        inputs = _inputs.pop(episode, None)
+        if inputs is None or not inputs.config.is_file():
+            inputs = build_inputs(episode, _parts_dir() / f"inputs-{next(_names)}")
+            while len(_inputs) >= _KEPT_INPUTS:
+                shutil.rmtree(_inputs.pop(next(iter(_inputs))).directory, ignore_errors=True)
+        _inputs[episode] = inputs
+        return inputs
 
     def _snapshot(self, state: TrafficState, tracks: np.ndarray, scan: bool) -> Snapshot:
         """The pushed ``state`` with the sweep that ended at it (the scanner's, as a dataset's frame has it)."""
