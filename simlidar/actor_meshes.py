@@ -43,7 +43,7 @@ class ActorMeshes:
         self.salt = salt
         self.library = AssetLibrary(cache_dir=cache_dir if cache_dir is not None else default_cache_dir())
         self._engine_asset: dict[int, int] = {}  # id(Asset) -> index among the LiDAR's assets
-        self._vtypes = {v.name: v for v in vtypes}
+        self._vtypes = {v.name: v for v in vtypes}  # fine types and fleet members
         self.new_sequence()
 
     def new_sequence(self) -> None:

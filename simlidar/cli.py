@@ -204,32 +204,35 @@ def _cmd_render(args: argparse.Namespace) -> None:
 
 
 def _cmd_info(args: argparse.Namespace) -> None:
-    from .classes import ACTOR_CLASSES
+    from .dataset.summary import summarize
 
     dataset = _open_dataset(args.dir)
     m = dataset.manifest
     spec = dataset.sensor
-    boxes = {c: 0 for c in ACTOR_CLASSES}
-    tracks = {c: set() for c in ACTOR_CLASSES}
-    points = []
-    for frame in dataset:
-        points.append(int(frame.sweep.valid.sum()))
-        for c in ACTOR_CLASSES:
-            mine = frame.classes == c
-            boxes[c] += int(mine.sum())
-            tracks[c].update(zip([frame.sequence] * int(mine.sum()), frame.track_ids[mine].tolist(), strict=True))
+    summary = summarize(dataset)
     size = sum(p.stat().st_size for p in dataset.path.rglob("*") if p.is_file())
     print(f"dataset:   {dataset.path}  (format v{m['version']}, {size / 2**20:.1f} MiB on disk)")
     print(f"scenario:  {m['scenario']['name']}, seed {m['seed']}, ROI {m['roi']:g} m")
     print(f"sensor:    {spec.name}, {spec.rows} x {spec.columns}, {spec.rotation_hz:g} Hz")
     seqs = ", ".join(str(n) for n in m["frames_written"])
-    print(f"frames:    {len(dataset)} in {dataset.num_sequences} sequence(s) ({seqs}), every {m['frame_period']} s")
-    if points:
-        print(f"points:    {np.mean(points):.0f} per sweep (min {min(points)}, max {max(points)})")
+    print(f"frames:    {summary.frames} in {summary.sequences} sequence(s) ({seqs}), every {m['frame_period']} s")
+    if len(summary.points):
+        p = summary.points
+        print(f"points:    {p.mean():.0f} per sweep (min {p.min()}, max {p.max()})")
     print(f"{'class':<12}{'boxes':>8}{'per frame':>11}{'tracks':>8}")
-    for c in ACTOR_CLASSES:
-        per = boxes[c] / max(len(dataset), 1)
-        print(f"{c.name.lower():<12}{boxes[c]:>8}{per:>11.1f}{len(tracks[c]):>8}")
+    for c, boxes in summary.boxes.items():
+        per = boxes / max(summary.frames, 1)
+        print(f"{c.name.lower():<12}{boxes:>8}{per:>11.1f}{summary.sizes[c].tracks:>8}")
+    print("box sizes per track, l x w x h (m): median, 5th to 95th percentile, distinct sizes")
+    rows = [(c.name.lower(), s) for c, s in summary.sizes.items()]
+    rows += [(f"  {t}", s) for t, s in summary.type_sizes.items()]
+    for name, s in rows:
+        if not s.tracks:
+            continue
+        mid, lo, hi = s.percentiles(50), s.percentiles(5), s.percentiles(95)
+        dims = " x ".join(f"{a:.2f}" for a in mid)
+        spread = " x ".join(f"{a:.2f}-{b:.2f}" for a, b in zip(lo, hi, strict=True))
+        print(f"{name:<14}{dims:<22}{spread:<44}{s.distinct:>4}")
 
 
 def _parser() -> argparse.ArgumentParser:

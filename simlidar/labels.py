@@ -8,6 +8,7 @@ window around one frame into that frame's labels, all in the sensor frame at the
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -113,6 +114,7 @@ def frame_labels(
     roi: float,
     sizes: np.ndarray,
     instance: np.ndarray,
+    fine_types: Mapping[str, str] | None = None,
 ) -> FrameLabels:
     """Labels of the frame at step ``step`` (the schema's FrameLabels, in its dtypes).
 
@@ -122,10 +124,13 @@ def frame_labels(
     sizes:       (N, 3) the label box size of each of the step's actors (the size of the mesh the
                  LiDAR saw, which can differ from SUMO's by rounding).
     instance:    (H, W) the sweep's instance image (track ids), to count points per actor.
+    fine_types:  SUMO vType -> fine type, for the vTypes of a fleet (``car.suv.m.calm`` -> ``car``);
+                 a vType not in it is its own fine type (route files' own vTypes).
     """
     entry = window.get(step)
     if entry is None:
         raise ValueError(f"step {step} is not in the state window")
+    fine = fine_types or {}
     state = entry.state
     to_sensor = invert(sensor_pose)
     centres = transform_points(to_sensor, state.center)
@@ -157,7 +162,7 @@ def frame_labels(
     return FrameLabels(
         boxes=boxes,
         classes=state.semantic[keep].astype(np.uint8),
-        types=state.vtype[keep].astype(str),
+        types=np.array([fine.get(t, t) for t in state.vtype[keep].tolist()], dtype=str).reshape(-1),
         track_ids=tracks,
         actor_ids=state.ids[keep].astype(str),
         velocities=velocities,

@@ -93,7 +93,8 @@ class Scanner:
         self.roi = scenario.roi
         self.effects = Effects.ideal() if ideal else Effects()
         self.lidar = SpinningLidar(spec, static, threads=threads)
-        self.meshes = ActorMeshes(self.lidar, scenario.vtypes, salt=scenario.name, cache_dir=cache_dir)
+        self.meshes = ActorMeshes(self.lidar, scenario.all_vtypes, salt=scenario.name, cache_dir=cache_dir)
+        self.fine_types = {m.vtype.name: fine for fine, members in scenario.fleet for m in members}
         self.begin(scenario.seed, scenario.warmup)
 
     def set_static(self, static: LabelledMesh) -> None:
@@ -166,7 +167,9 @@ class Scanner:
         if self.window.get(step + round(FUTURE_HORIZON / FRAME_PERIOD)) is None:
             raise ValueError(f"step {step}: its future is not pushed yet")
         sweep, motion = self.sweep(step)
-        labels = frame_labels(self.window, step, sweep.pose, self.roi, self._steps[step].size, sweep.instance)
+        labels = frame_labels(
+            self.window, step, sweep.pose, self.roi, self._steps[step].size, sweep.instance, self.fine_types
+        )
         # the schema's frame arrays (simlidar.schema): the frame's own, the sweep's, the labels'
         arrays = {"timestamp": np.float64(sweep.timestamp), "ego_pose": sweep.pose, "sensor_motion": motion}
         arrays.update({name: getattr(sweep, name) for name in SWEEP_NAMES})

@@ -38,7 +38,7 @@ def _scanner_for(plan: GenerationPlan, scenario: Scenario, static: LabelledMesh,
     """The process's scanner for ``plan`` (kept from its previous sequence where the sensor, effects
     and fleet are the same), scanning ``static``."""
     global _scanner
-    key = (json.dumps(spec_to_dict(plan.spec)), plan.ideal, scenario.name, scenario.vtypes, scenario.roi, threads,
+    key = (json.dumps(spec_to_dict(plan.spec)), plan.ideal, scenario.name, scenario.all_vtypes, scenario.roi, threads,
            str(cache_dir))  # fmt: skip
     if _scanner is not None and _scanner[0] == key:
         scanner = _scanner[1]

@@ -12,7 +12,8 @@ simulation starts or anything is written.
 shipped scenario by name; ``load(path)`` any file. :func:`shipped_scenarios` lists the names.
 
 The parts: :mod:`.records` (the frozen dataclasses), :mod:`.table` (the TOML checker),
-:mod:`.parsers` (one per table), :mod:`.catalogue` (the shipped scenarios and sensor presets) and
+:mod:`.parsers` (one per table), :mod:`.fleet` (the varied fleet's vTypes), :mod:`.catalogue` (the
+shipped scenarios and sensor presets) and
 :mod:`.network` (netgenerate and the network checks). Imports flow one way:
 :mod:`simlidar.sumonet` <- this package <- :mod:`simlidar.traffic`.
 """
@@ -34,6 +35,7 @@ from .catalogue import (
     shipped_scenarios,
     suite_scenarios,
 )
+from .fleet import FLEET_STYLES, fleet_members
 from .network import check_scenario_network, generate_network, scenario_network
 from .parsers import SensorCheck, scenario_from_mapping
 from .records import (
@@ -43,6 +45,7 @@ from .records import (
     VEHICLE_TYPES,
     Demand,
     Ego,
+    FleetMember,
     GeneratedNetwork,
     GridLayout,
     Mount,
@@ -62,6 +65,7 @@ from .table import read_toml
 __all__ = [
     "DEFAULT_SCENARIO",
     "FINE_TYPES",
+    "FLEET_STYLES",
     "FRAME_PERIOD",
     "FUTURE_HORIZON",
     "SUITE_PREFIX",
@@ -70,6 +74,7 @@ __all__ = [
     "CutIn",
     "Demand",
     "Ego",
+    "FleetMember",
     "GeneratedNetwork",
     "GridLayout",
     "Mount",
@@ -91,6 +96,7 @@ __all__ = [
     "Trigger",
     "VType",
     "check_scenario_network",
+    "fleet_members",
     "generate_network",
     "known_sensor_presets",
     "load",

@@ -22,12 +22,14 @@ from ..episode.events import (
     Trigger,
 )
 from .catalogue import known_sensor_presets
+from .fleet import fleet_members
 from .records import (
     FINE_TYPES,
     FRAME_PERIOD,
     VEHICLE_TYPES,
     Demand,
     Ego,
+    FleetMember,
     GeneratedNetwork,
     GridLayout,
     Layout,
@@ -167,12 +169,17 @@ def _traffic(top: Table, base: Path) -> Traffic:
     return Traffic(**demands)
 
 
-def _vtypes(top: Table) -> tuple[VType, ...]:
+def _vtypes(top: Table) -> tuple[tuple[VType, ...], tuple[tuple[str, tuple[FleetMember, ...]], ...]]:
+    """(the fine types, the fleets random traffic draws from). ``fleet = "varied"`` (the default)
+    gives every fine type whose size the file leaves alone its distribution of body styles."""
     t = top.table("vtypes")
-    out = []
+    varied = t.string("fleet", "varied", choices=("varied", "uniform")) == "varied"
+    out, fleet = [], []
     for name, default in FINE_TYPES.items():
         if not t.has(name):
             out.append(default)
+            if varied:
+                fleet.append((name, fleet_members(default)))
             continue
         o = t.table(name)
         out.append(
@@ -186,9 +193,9 @@ def _vtypes(top: Table) -> tuple[VType, ...]:
         )
         o.finish({"length", "width", "height", "max_speed"})
     for name in t.data:
-        if name not in FINE_TYPES:
-            raise t.fail(name, f"a fine type, one of {', '.join(FINE_TYPES)}", name, show=False)
-    return tuple(out)
+        if name not in FINE_TYPES and name != "fleet":
+            raise t.fail(name, f"a fine type, one of {', '.join(FINE_TYPES)}, or fleet", name, show=False)
+    return tuple(out), tuple(fleet)
 
 
 def _ego(top: Table) -> Ego:
@@ -387,6 +394,7 @@ def scenario_from_mapping(
     description = top.string("description", "")
     seed = top.integer("seed", 0, minimum=0, maximum=2**31 - 1)
     duration = top.number("duration", 60.0, minimum=0.0, strict=True)  # the events' time triggers need it
+    vtypes, fleet = _vtypes(top)
     return Scenario(
         name=name,
         description=description,
@@ -400,7 +408,8 @@ def scenario_from_mapping(
         ego=_ego(top),
         sensor=_sensor(top, base, known_sensors),
         sumo=_sumo(top),
-        vtypes=_vtypes(top),
+        vtypes=vtypes,
+        fleet=fleet,
         criteria=_criteria(top),
         events=_events(top, duration),
         source=source,

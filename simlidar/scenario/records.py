@@ -23,6 +23,7 @@ __all__ = [
     "VEHICLE_TYPES",
     "Demand",
     "Ego",
+    "FleetMember",
     "GeneratedNetwork",
     "GridLayout",
     "Layout",
@@ -65,6 +66,19 @@ class VType:
     height: float
     max_speed: float | None = None
     gui_shape: str = ""
+    # driver parameters of SUMO's Krauss model; None keeps SUMO's default for the vClass
+    speed_factor: tuple[float, float] | None = None  # per-driver factor ~ normc(mean, dev, 0.2, 2)
+    sigma: float | None = None  # driver imperfection in [0, 1]
+    tau: float | None = None  # desired time headway, s
+    min_gap: float | None = None  # standstill gap to the leader, m
+
+
+@dataclass(frozen=True)
+class FleetMember:
+    """One vType of a fine type's distribution (simlidar.scenario.fleet) and its probability."""
+
+    vtype: VType
+    probability: float
 
 
 # The fine types a scenario can name, with SUMO's default sizes for their vClass (SUMO docs,
@@ -241,6 +255,8 @@ class Scenario:
     step_length: SUMO's step (0.1 s or 0.1/k); states come every :data:`FRAME_PERIOD`.
     roi:         side of the square region of interest around the ego.
     vtypes:      every fine type the scenario can use (defaults with its overrides applied).
+    fleet:       per fine type, the vTypes its random traffic draws from (simlidar.scenario.fleet);
+                 a fine type not listed drives as itself. The ego and scripted actors never draw.
     criteria:    pass/fail checks of a closed-loop episode (none set by default).
     events:      scripted events of a closed-loop episode, in the file's order (none by default).
     source:      the file it was read from (None for a scenario built in code).
@@ -258,6 +274,7 @@ class Scenario:
     sensor: SensorChoice
     sumo: SumoOptions = SumoOptions()
     vtypes: tuple[VType, ...] = tuple(FINE_TYPES.values())
+    fleet: tuple[tuple[str, tuple[FleetMember, ...]], ...] = ()
     criteria: Criteria = field(default_factory=Criteria)
     events: tuple[ScriptedEvent, ...] = ()
     description: str = ""
@@ -283,6 +300,16 @@ class Scenario:
             if v.name == name:
                 return v
         raise KeyError(name)
+
+    @property
+    def all_vtypes(self) -> tuple[VType, ...]:
+        """The fine types and every fleet member: each vType SUMO may report for an actor."""
+        return (*self.vtypes, *(m.vtype for _, members in self.fleet for m in members))
+
+    def traffic_vtype(self, fine: str) -> str:
+        """The SUMO type id random traffic of fine type ``fine`` names: its fleet's distribution
+        (``<fine>.fleet``) where it has one, else the fine type."""
+        return f"{fine}.fleet" if any(name == fine for name, _ in self.fleet) else fine
 
     def with_seed(self, seed: int) -> Scenario:
         """The same scenario with another seed (e.g. one per dataset shard)."""

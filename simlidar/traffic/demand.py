@@ -29,7 +29,8 @@ def random_stream(seed: int, stream: int) -> np.random.Generator:
 
 @dataclass(frozen=True)
 class Trip:
-    """One departure: a vehicle or a walking person from ``origin`` to ``destination`` (edge ids)."""
+    """One departure: a vehicle or a walking person from ``origin`` to ``destination`` (edge ids);
+    ``vtype`` is the SUMO type id it names (a fine type, or a fleet's distribution)."""
 
     id: str
     vtype: str
@@ -87,8 +88,9 @@ def generate_trips(scenario: Scenario, net: RoadNet) -> list[Trip]:
             ids, lengths = net.usable_edges(vtype.vclass)
             origin, destination = _draw_pairs(rng, lengths, n)
             person = vtype.vclass == "pedestrian"
+            sumo_type = scenario.traffic_vtype(fine)  # its fleet's distribution, or the fine type
             trips.extend(
-                Trip(f"{fine}.{k}", fine, float(times[k]), ids[origin[k]], ids[destination[k]], person)
+                Trip(f"{fine}.{k}", sumo_type, float(times[k]), ids[origin[k]], ids[destination[k]], person)
                 for k in range(n)
             )
     trips.sort(key=lambda t: (t.depart, t.id))

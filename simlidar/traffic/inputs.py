@@ -26,7 +26,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from ..scenario import GeneratedNetwork, Scenario, ScenarioError, check_scenario_network, generate_network
+from ..scenario import GeneratedNetwork, Scenario, ScenarioError, VType, check_scenario_network, generate_network
 from ..sumonet import RoadNet, replace_generated_header, run_tool
 from .demand import EGO_STREAM, generate_trips, random_stream, write_trips
 
@@ -222,18 +222,31 @@ def _write_vtypes(scenario: Scenario, path: Path) -> None:
         _comment(f"vehicle and person types of scenario {scenario.name}"),
     ]
     lines.append("<additional>")
-    for v in scenario.vtypes:
-        attrs = (
-            f'id={quoteattr(v.name)} vClass={quoteattr(v.vclass)} length="{_num(v.length)}" '
-            f'width="{_num(v.width)}" height="{_num(v.height)}"'
-        )
-        if v.max_speed is not None:
-            attrs += f' maxSpeed="{_num(v.max_speed)}"'
-        if v.gui_shape:
-            attrs += f" guiShape={quoteattr(v.gui_shape)}"
-        lines.append(f"    <vType {attrs}/>")
+    lines += [f"    <vType {_vtype_attrs(v)}/>" for v in scenario.vtypes]
+    # random traffic names a fine type's distribution; SUMO draws each vehicle's member (seeded)
+    for fine, members in scenario.fleet:
+        lines.append(f"    <vTypeDistribution id={quoteattr(scenario.traffic_vtype(fine))}>")
+        lines += [f'        <vType {_vtype_attrs(m.vtype)} probability="{_num(m.probability)}"/>' for m in members]
+        lines.append("    </vTypeDistribution>")
     lines.append("</additional>")
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+
+
+def _vtype_attrs(v: VType) -> str:
+    attrs = (
+        f'id={quoteattr(v.name)} vClass={quoteattr(v.vclass)} length="{_num(v.length)}" '
+        f'width="{_num(v.width)}" height="{_num(v.height)}"'
+    )
+    if v.max_speed is not None:
+        attrs += f' maxSpeed="{_num(v.max_speed)}"'
+    if v.gui_shape:
+        attrs += f" guiShape={quoteattr(v.gui_shape)}"
+    if v.speed_factor is not None:
+        attrs += f' speedFactor="normc({_num(v.speed_factor[0])},{_num(v.speed_factor[1])},0.2,2)"'
+    for name, value in (("sigma", v.sigma), ("tau", v.tau), ("minGap", v.min_gap)):
+        if value is not None:
+            attrs += f' {name}="{_num(value)}"'
+    return attrs
 
 
 def _write_ego(scenario: Scenario, route: tuple[str, ...], path: Path) -> None:

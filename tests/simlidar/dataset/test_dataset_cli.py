@@ -3,7 +3,9 @@
 import numpy as np
 import pytest
 
+import simlidar.dataset as dataset
 from simlidar.cli import main
+from simlidar.dataset.summary import summarize
 
 
 def run(argv) -> int:
@@ -19,6 +21,13 @@ def test_info_describes_the_dataset(sensor_dataset, capsys):
     assert "30 in 2 sequence(s)" in out and "hdl32e" in out
     for word in ("vehicle", "pedestrian", "bicycle", "points:", "MiB"):
         assert word in out
+    # the size spread, per class and fine type, against the summary it prints
+    summary = summarize(dataset.open(sensor_dataset), points=False)
+    car = summary.type_sizes["car"]
+    line = next(ln for ln in out.splitlines() if ln.startswith("  car "))
+    assert line.split()[1:6] == [f"{car.percentiles(50)[0]:.2f}", "x", f"{car.percentiles(50)[1]:.2f}", "x",
+                                 f"{car.percentiles(50)[2]:.2f}"]  # fmt: skip
+    assert line.split()[-1] == str(car.distinct) and car.distinct > 1
 
 
 def test_validate_ok_and_damaged(sensor_dataset, tmp_path, capsys):

@@ -66,10 +66,13 @@ def test_inputs_are_consistent(tmp_path, grid):
     net = RoadNet(inputs.network)
     assert net.route_problem(inputs.ego_route, "passenger") is None
     assert net.route_length(inputs.ego_route) >= grid.sim_end * net.max_speed
-    # All classes are there, with the scenario's vTypes.
+    # All classes are there, each road user with a vType of its fine type's fleet: duarouter draws the
+    # vehicles' (seeded), persons keep their distribution's id and SUMO draws theirs at departure.
     root = ET.parse(inputs.directory / "traffic.rou.xml").getroot()
     types = {e.get("type") for e in root}
-    assert {"car", "bicycle", "pedestrian"} <= types
+    members = {v.name for v in grid.all_vtypes} - {v.name for v in grid.vtypes}
+    assert types <= members | {"pedestrian.fleet"} and "pedestrian.fleet" in types
+    assert {"car", "bicycle", "pedestrian"} <= {t.split(".")[0] for t in types}
 
 
 def test_bad_scenario_writes_nothing(tmp_path, grid):
