@@ -1,11 +1,13 @@
 """``mvfusenet eval`` and ``mvfusenet score``: a model's metrics on a dataset, or a predictions file's.
 
-    mvfusenet eval  --data DIR --checkpoint CKPT_OR_RUN [--json FILE] [--predictions FILE.parquet]
-                    [--device cpu|cuda] [--batch-size B] [--workers W] [--quiet]
+    mvfusenet eval  --data DIR [--data DIR ...] --checkpoint CKPT_OR_RUN [--json FILE]
+                    [--predictions FILE.parquet] [--device cpu|cuda] [--batch-size B] [--workers W] [--quiet]
     mvfusenet score --data DIR --predictions FILE.parquet [--json FILE]
 
-Both print the paper's Table 2 layout; ``--json`` writes the documented JSON (docs/evaluation.md). Every
-input is checked (dataset, checkpoint, its fit to the dataset, the output paths) before any compute.
+Both print the paper's Table 2 layout (``eval`` with several ``--data``: a row per dataset and each
+one's change from the first, e.g. a held-out town against the training family); ``--json`` writes the
+documented JSON (docs/evaluation.md). Every input is checked (datasets, checkpoint, its fit to each
+dataset, the output paths) before any compute.
 
 Each command imports what it runs inside its function: ``--help`` and argument errors answer without
 loading torch.
@@ -49,40 +51,63 @@ def _eval(args: argparse.Namespace) -> int:
     from ..data import WindowDataset
     from ..metrics import evaluate
     from .predictions import write_predictions
-    from .results import evaluation_json, format_table
-    from .runner import check_compatible, predict, predictions_header
+    from .results import evaluation_json, format_drops, format_table
+    from .runner import check_compatible, check_same_sensor, predict, predictions_header
 
     json_out = _output(args.json, "--json")
     pred_out = _output(args.predictions, "--predictions")
+    if pred_out is not None and len(args.data) > 1:
+        raise UsageError(f"--predictions writes one dataset's detections: give one --data, not {len(args.data)}")
     ckpt_path = resolve_checkpoint(args.checkpoint)
     if args.device == "cuda" and not torch.cuda.is_available():
         raise UsageError("--device cuda: no CUDA device is available")
-    dataset = simlidar.dataset.open(args.data)
+    datasets = [simlidar.dataset.open(d) for d in args.data]
     ckpt = load_checkpoint(ckpt_path)
     model = model_from(ckpt, ckpt_path)
-    check_compatible(model.config, dataset, args.data)
-    windows = WindowDataset(dataset, dataset.sensor.elevation, model.config)
-    if len(windows) == 0:
-        raise UsageError(f"{args.data}: no frame has a full window of {model.config.num_sweeps} sweeps")
+    windows = []
+    for data, dataset in zip(args.data, datasets, strict=True):  # every dataset checked before any compute
+        check_compatible(model.config, dataset, data)
+    check_same_sensor(datasets, args.data)
+    for data, dataset in zip(args.data, datasets, strict=True):
+        w = WindowDataset(dataset, dataset.sensor.elevation, model.config)
+        if len(w) == 0:
+            raise UsageError(f"{data}: no frame has a full window of {model.config.num_sweeps} sweeps")
+        windows.append(w)
     model = model.to(args.device)
     from tqdm import tqdm
 
-    with tqdm(total=len(windows), desc=f"evaluating {ckpt_path}", unit="frame", disable=args.quiet,
-              dynamic_ncols=True, file=sys.stderr) as bar:  # fmt: skip
-        result = predict(model, windows, batch_size=args.batch_size, workers=args.workers, device=args.device,
-                         progress=bar.update)  # fmt: skip
-    ev = evaluate(result.detections, result.ground_truth, dt=model.config.sweep_period_s)
-    name = f"{model.config.name} ({model.config.variant.temporal}/{model.config.variant.backbone}/"
-    name += f"{model.config.variant.strategy})"
-    print(format_table([(name, ev)]))
+    rows, results = [], []
+    for data, dataset, w in zip(args.data, datasets, windows, strict=True):
+        with tqdm(total=len(w), desc=f"evaluating {ckpt_path} on {data}", unit="frame", disable=args.quiet,
+                  dynamic_ncols=True, file=sys.stderr) as bar:  # fmt: skip
+            result = predict(model, w, batch_size=args.batch_size, workers=args.workers, device=args.device,
+                             progress=bar.update)  # fmt: skip
+        results.append(result)
+        ev = evaluate(result.detections, result.ground_truth, dt=model.config.sweep_period_s)
+        rows.append((_row_name(model.config, data, dataset, several=len(args.data) > 1), ev))
+    print(format_table(rows))
+    if len(rows) > 1:
+        print(format_drops(rows))
     if pred_out is not None:
-        header = predictions_header(model, dataset, result.frames, str(ckpt_path))
-        write_predictions(pred_out, header, result.detections)
+        header = predictions_header(model, datasets[0], results[0].frames, str(ckpt_path))
+        write_predictions(pred_out, header, results[0].detections)
         print(f"predictions: {pred_out}")
     if json_out is not None:
-        _write_json(json_out, evaluation_json(ev, str(ckpt_path), model.config.name))
+        payload = evaluation_json(rows[0][1], str(ckpt_path), model.config.name)
+        if len(rows) > 1:  # the first dataset's as before, and every dataset's in order
+            payload["datasets"] = [
+                {"data": str(data), "scenario": ds.manifest["scenario"]["name"], **evaluation_json(ev)}
+                for data, ds, (_, ev) in zip(args.data, datasets, rows, strict=True)
+            ]
+        _write_json(json_out, payload)
         print(f"metrics: {json_out}")
     return 0
+
+
+def _row_name(config, data: str, dataset, several: bool) -> str:
+    if several:  # one checkpoint, several datasets: the rows are the datasets
+        return f"{Path(data).name} ({dataset.manifest['scenario']['name']})"
+    return f"{config.name} ({config.variant.temporal}/{config.variant.backbone}/{config.variant.strategy})"
 
 
 def _score(args: argparse.Namespace) -> int:
@@ -106,7 +131,8 @@ def _score(args: argparse.Namespace) -> int:
 
 def register(sub, positive_int) -> None:
     e = sub.add_parser("eval", help="run a checkpoint over a dataset and score it (AP, L2)")
-    e.add_argument("--data", required=True, help="dataset directory (simlidar generate)")
+    e.add_argument("--data", required=True, action="append",
+                   help="dataset directory (simlidar generate); repeat to compare datasets: a row each")  # fmt: skip
     e.add_argument("--checkpoint", required=True, help="a checkpoint, or a run directory (its best.pt)")
     e.add_argument("--json", help="write the metrics as JSON to this file")
     e.add_argument("--predictions", help="write every detection and forecast to this Parquet file")

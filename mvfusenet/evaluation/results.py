@@ -15,7 +15,7 @@ from collections.abc import Sequence
 
 from ..metrics import Evaluation
 
-__all__ = ["evaluation_json", "format_table", "markdown_table"]
+__all__ = ["evaluation_json", "format_drops", "format_table", "markdown_table"]
 
 
 def _number(value: float, scale: float = 1.0) -> float | None:
@@ -78,6 +78,26 @@ def format_table(rows: Sequence[tuple[str, Evaluation]], baseline: bool = True) 
                      f"positives (at IoU {min(m.ap):g})")  # fmt: skip
     lines.append(f"{first.frames} frames" + (" (counts: first row)" if len(rows) > 1 else ""))
     return "\n".join(lines)
+
+
+def format_drops(rows: Sequence[tuple[str, Evaluation]]) -> str:
+    """Each row's change from the first, in AP points per class and threshold (negative: worse), and in
+    L2 (cm) at the longest horizon: how much a model loses on, say, a town it never saw."""
+    name0, first = rows[0]
+    lines = [f"change from {name0} (AP points; L2 cm at {max(next(iter(first.classes.values())).l2):g} s):"]
+    for name, ev in rows[1:]:
+        parts = []
+        for semantic, m in ev.classes.items():
+            m0 = first.classes[semantic]
+            ap = "/".join(_signed(m.ap[t] - m0.ap[t]) for t in m.ap)
+            h = max(m.l2)
+            parts.append(f"{semantic.name.lower()} {ap}, L2 {_signed((m.l2[h] - m0.l2[h]) * 100.0)}")
+        lines.append(f"  {name}: " + "; ".join(parts))
+    return "\n".join(lines)
+
+
+def _signed(value: float) -> str:
+    return "-" if value is None or math.isnan(value) else f"{value:+.1f}"
 
 
 def markdown_table(rows: Sequence[tuple[str, Evaluation]], extra: Sequence[dict[str, str]] | None = None) -> str:

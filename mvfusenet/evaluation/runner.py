@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from simlidar.errors import InputError
+from simlidar.errors import InputError, UsageError
 
 from ..config import MVFuseNetConfig
 from ..data import WindowDataset, collate
@@ -24,7 +24,17 @@ from ..model.mvfusenet import MVFuseNet
 from .predictions import PredictionsHeader
 from .scoring import manifest_sha256
 
-__all__ = ["ModelPredictions", "check_compatible", "predict", "predictions_header"]
+__all__ = ["ModelPredictions", "check_compatible", "check_same_sensor", "predict", "predictions_header"]
+
+
+def check_same_sensor(datasets: Sequence, names: Sequence[str]) -> None:
+    """Refuse datasets of different sensors (by preset name) for one comparison, naming the first that differs:
+    a row's change from the first would mix the model's transfer with the sensor's."""
+    first = datasets[0].sensor.name
+    for name, ds in zip(names, datasets, strict=True):
+        if ds.sensor.name != first:
+            raise UsageError(f"--data {name}: sensor {ds.sensor.name}, but {names[0]} has {first}: "
+                             "a comparison is on one sensor")  # fmt: skip
 
 
 @dataclass(frozen=True)

@@ -13,7 +13,9 @@ from mvfusenet.checkpoint import save_checkpoint
 from mvfusenet.config import RVSpec, get_config
 from mvfusenet.data import uniform_elevation
 from mvfusenet.evaluation import read_predictions
+from mvfusenet.evaluation.runner import check_same_sensor
 from mvfusenet.model import MVFuseNet
+from simlidar.errors import UsageError
 
 TINY = get_config("tiny")
 
@@ -72,3 +74,38 @@ def test_bad_checkpoints_and_datasets(checkpoint, sensor_dataset, tmp_path, mvf_
         assert proc.returncode == 2 and len(lines) == 1 and message in lines[0], (extra, proc.stderr)
     proc = mvf_cli("eval", "--data", str(tmp_path / "nope"), "--checkpoint", str(checkpoint))
     assert proc.returncode == 2 and "no such dataset" in proc.stderr
+
+
+def test_eval_on_several_datasets_gives_a_row_each_and_the_change_from_the_first(
+    checkpoint, sensor_dataset, ideal_dataset, tmp_path, mvf_cli
+):
+    out, one = tmp_path / "m.json", tmp_path / "one.json"
+    common = ["--checkpoint", checkpoint, "--workers", "0", "--quiet"]
+    proc = mvf_cli("eval", "--data", sensor_dataset, "--data", ideal_dataset, *common, "--json", out)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    rows = [ln for ln in proc.stdout.splitlines() if ln.startswith(("ds (tiny-test)", "  ds (tiny-test)"))]
+    assert len([r for r in rows if not r.startswith("  ")]) == 2  # a row per dataset (both directories are "ds")
+    assert "change from ds (tiny-test)" in proc.stdout
+    payload = json.loads(out.read_text())
+    assert mvf_cli("eval", "--data", sensor_dataset, *common, "--json", one).returncode == 0
+    alone = json.loads(one.read_text())
+    assert {k: v for k, v in payload.items() if k != "datasets"} == alone  # the one-dataset schema, unchanged
+    assert [d["data"] for d in payload["datasets"]] == [str(sensor_dataset), str(ideal_dataset)]
+    assert payload["datasets"][0]["classes"] == alone["classes"]
+    assert set(payload["datasets"][1]) == {"data", "scenario", "frames", "checkpoint", "config", "classes"}
+
+
+def test_several_datasets_refuse_one_predictions_file_and_another_sensor(
+    checkpoint, sensor_dataset, ideal_dataset, tmp_path, mvf_cli
+):
+    pred = tmp_path / "p.parquet"
+    proc = mvf_cli("eval", "--data", sensor_dataset, "--data", ideal_dataset, "--checkpoint", checkpoint,
+                   "--predictions", pred)  # fmt: skip
+    assert proc.returncode == 2 and "give one --data, not 2" in proc.stderr and not pred.exists()
+
+    class Sensor:
+        def __init__(self, name):
+            self.sensor = type("Spec", (), {"name": name})()
+
+    with pytest.raises(UsageError, match=r"--data b: sensor os1-64, but a has hdl32e"):
+        check_same_sensor([Sensor("hdl32e"), Sensor("hdl32e"), Sensor("os1-64")], ["a", "a2", "b"])
