@@ -11,18 +11,12 @@ command -v "$PY" >/dev/null || PY=python3
 [ -x .venv/bin/python ] || "$PY" -m venv .venv
 . .venv/bin/activate
 python -m pip install --quiet --upgrade pip
-# Every pip run below installs without byte-compiling (byte-compiling is most of the time of installing
-# torch); what it installed is compiled afterwards, in the background while the next pip run (one core:
-# downloads, unpacking) installs the rest: the same .pyc files, on the other core.
-site=$(python -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
-compile_since() {  # byte-compile what was installed or upgraded since the file $1 was made
-  local new
-  new=$(cd "$site" && find . -mindepth 1 -maxdepth 1 -newer "$1")
-  rm -f "$1"
-  # like pip's own compiling, a file that does not compile is left as it is
-  if [ -n "$new" ]; then (cd "$site" && python -m compileall -q -j 0 $new >/dev/null 2>&1 || true); fi
-}
+compiling=
 if ! python -c "import torch" 2>/dev/null; then
+  # torch and its requirements are installed without byte-compiling them, and compiled in the background
+  # while the next pip run (one core: downloads, unpacking) installs the rest: the same .pyc files, on
+  # the other core. Byte-compiling is most of the time of installing torch.
+  site=$(python -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
   since=$(mktemp)
   if [ "${TORCH:-cpu}" = cuda ]; then
     python -m pip install --quiet --no-compile "torch==2.13.0"
@@ -31,11 +25,15 @@ if ! python -c "import torch" 2>/dev/null; then
     # (pip's find-links), pip takes that and the index is not waited for.
     python -m pip install --quiet --no-compile "torch==2.13.0" --index-url https://download.pytorch.org/whl/cpu --retries 0 --timeout 10
   fi
-  compile_since "$since" &
+  new=$(cd "$site" && find . -mindepth 1 -maxdepth 1 -newer "$since")  # what this pip run installed or upgraded
+  rm -f "$since"
+  if [ -n "$new" ]; then
+    # like pip's own compiling, a file that does not compile is left as it is
+    (cd "$site" && python -m compileall -q $new >/dev/null 2>&1 || true) &
+    compiling=$!
+  fi
 fi
-since=$(mktemp)
-python -m pip install --quiet --no-compile -e ".[test,distributed,viewer]"
+python -m pip install --quiet -e ".[test,distributed,viewer,rl]"
 # nuscenes-devkit 1.2.0 pins numpy<2 but runs on numpy 2; its other requirements are in the test extra.
-python -m pip install --quiet --no-compile --no-deps "nuscenes-devkit==1.2.0"
-compile_since "$since"
-wait  # for torch's
+python -m pip install --quiet --no-deps "nuscenes-devkit==1.2.0"
+if [ -n "$compiling" ]; then wait "$compiling"; fi
