@@ -3,8 +3,8 @@
 ``report.json``::
 
     {"policy": str, "scenarios": [{"scenario": str, "episodes": int, "passed": int,
-       "criteria": {NAME: {"threshold": float, "passed": int, "worst": float}},
-       "collision_rate": float, "min_ttc_s": float, "mean_progress_m": float, "max_jerk": float}]}
+       "criteria": {NAME: {"threshold": float, "passed": int, "worst": float|null}},
+       "collision_rate": float, "min_ttc_s": float|null, "mean_progress_m": float, "max_jerk": float}]}
 
 ``passed`` counts episodes that met every criterion (per criterion: that met it); ``worst`` is the
 worst value over the episodes (the smallest for ``min_ttc_s``, the largest otherwise);
