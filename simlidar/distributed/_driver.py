@@ -92,14 +92,16 @@ def _run(ray, plan, output, todo: list[int], cache_dir, shown: Shown, done: dict
     def submit(index: int) -> None:
         pending[task.remote(plan_ref, output, index, cache_dir, software, tracker)] = index
 
+    polling = True
+
     def poll() -> dict[int, int]:
-        nonlocal tracker
-        if tracker is None:
+        nonlocal polling
+        if not polling:
             return {}
         try:
             best, started = ray.get(tracker.snapshot.remote(), timeout=10)
         except ray.exceptions.RayError:  # progress is a nicety: without the tracker, count finished sequences
-            tracker = None
+            polling = False  # (tasks keep the handle: their reports are fire and forget, to a slow or dead actor)
             return {}
         shown.update_all(best)
         return started
@@ -130,9 +132,8 @@ def _run(ray, plan, output, todo: list[int], cache_dir, shown: Shown, done: dict
         for ref in pending:  # interrupted: stop the rest (what they wrote stays resumable)
             with contextlib.suppress(Exception):  # cleanup goes on whatever one of them says
                 ray.cancel(ref, force=True)
-        if tracker is not None:
-            with contextlib.suppress(Exception):
-                ray.kill(tracker)
+        with contextlib.suppress(Exception):
+            ray.kill(tracker)
     return failures
 
 
