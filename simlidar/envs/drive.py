@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, ClassVar, Literal
 
@@ -108,7 +108,8 @@ class DriveEnv(gym.Env):
     for a sidewalk, verge or building plot
     (``info["off_road"]``: the static world's kerbs and buildings lie only there), when SUMO removes
     the ego, or when the route's end is within 5 m (``info["goal"]``). ``truncated`` at the scenario's
-    ``duration`` (or ``time_limit_s``).
+    ``duration`` (or ``time_limit_s``). ``warmup_s`` replaces the scenario's warm-up (SUMO's traffic
+    builds up that long before the first step): a shorter one resets faster, in thinner traffic.
 
     **Info** (every step): ``time`` (s into the episode), ``ego`` (:class:`EgoReadout`), ``collision``,
     ``off_road``, ``goal``, ``on_road`` (the footprint centre is on the road), ``ttc_s`` (constant-velocity
@@ -145,6 +146,7 @@ class DriveEnv(gym.Env):
         map_size_m: float = 64.0,
         map_resolution_m: float = 0.5,
         time_limit_s: float | None = None,
+        warmup_s: float | None = None,
         limits: BicycleLimits = _LIMITS,
         reward: Reward = _REWARD,
         render_mode: str | None = None,
@@ -158,6 +160,10 @@ class DriveEnv(gym.Env):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
         self.scenario = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+        if warmup_s is not None:
+            if not (isinstance(warmup_s, int | float) and math.isfinite(warmup_s) and warmup_s >= 0):
+                raise ValueError(f"warmup_s must be a finite number of seconds >= 0, got {warmup_s!r}")
+            self.scenario = replace(self.scenario, warmup=float(warmup_s))
         self.action_kind = action
         self.oracle_objects, self.oracle_points, self.points = oracle_objects, oracle_points, points
         self.max_objects = max_objects

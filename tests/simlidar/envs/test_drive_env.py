@@ -16,7 +16,10 @@ from simlidar.envs import DriveEnv, MetaAction, env_ids, make_vector_env
     [pytest.param(i, marks=pytest.mark.xdist_group(f"env:{s}")) for i, s in sorted(env_ids().items())],
 )
 def test_check_env_passes_for_every_registered_id(env_id):
-    env = gym.make(env_id, render_mode="rgb_array", oracle_objects=True, oracle_points=True, points=True)
+    # The checker resets 13 times; large-area's 20 s warm-up of 750 road users (26 s of SUMO steps in
+    # all) is not what it checks, so that scenario's ids run it after a 4 s one.
+    more = {"warmup_s": 4.0} if env_ids()[env_id] == "large-area" else {}
+    env = gym.make(env_id, render_mode="rgb_array", oracle_objects=True, oracle_points=True, points=True, **more)
     try:
         check_env(env.unwrapped)
     finally:
@@ -115,3 +118,15 @@ def test_registration_is_in_the_simlidar_namespace():
     assert simlidar.envs.env_id("suite/cut-in", "meta") == "simlidar/SuiteCutInMeta-v0"
     with pytest.raises(ValueError, match="unknown env id"):
         make_vector_env("simlidar/Nope-v0", 2)
+
+
+def test_warmup_s_replaces_the_scenarios_warm_up():
+    env = DriveEnv("suite/stopped-vehicle", warmup_s=1.5)
+    try:
+        env.reset(seed=1)
+        assert env.world.inputs.warmup == 1.5 and env.snapshot.state.time == pytest.approx(1.6)
+    finally:
+        env.close()
+    for bad in (-1.0, float("nan"), "5"):
+        with pytest.raises(ValueError, match="warmup_s must be"):
+            DriveEnv("suite/stopped-vehicle", warmup_s=bad)
