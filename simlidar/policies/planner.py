@@ -21,6 +21,7 @@ import numpy as np
 from ..geometry import wrap_angle
 from .base import Mission
 from .steering import pure_pursuit
+from .tracking import KerbAwarePursuit
 
 __all__ = ["Obstacles", "RulePlanner", "oracle_obstacles"]
 
@@ -81,11 +82,16 @@ class RulePlanner:
     def reset(self, mission: Mission) -> None:
         self.mission = mission
         self._last_accel = 0.0
+        # with the HD map, a tracker that keeps the wheels off the kerbs; without it, plain pure pursuit
+        self._tracker = KerbAwarePursuit.for_mission(mission) if mission.map is not None else None
 
     def act(self, obs, info) -> np.ndarray:
         m, e = self.mission, info["ego"]
         wheelbase = m.limits.wheelbase_frac * m.ego_length
-        steer = pure_pursuit(m.route, e.x, e.y, e.yaw, e.speed, e.progress_m, wheelbase)
+        if self._tracker is not None:
+            steer = self._tracker.steer(e.x, e.y, e.yaw, e.speed, e.progress_m)
+        else:
+            steer = pure_pursuit(m.route, e.x, e.y, e.yaw, e.speed, e.progress_m, wheelbase)
         gap, lead_speed = self._blocker(self.perceive(obs, info), info)
         accel = self._idm(e.speed, self._curve_speed(e.progress_m), gap, lead_speed)
         if accel < 0.0 and e.speed < 2.0:  # ease off the brake as the car comes to rest: no stopping jerk
