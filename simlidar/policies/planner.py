@@ -6,8 +6,10 @@ detections and forecasts (``mvfusenet.policy``), so that the same planner measur
 
 Longitudinal control is the Intelligent Driver Model towards the nearest *blocker*: a road user
 inside the ego's corridor (its route, widened by both half-widths and a margin) now, one predicted
-to enter the corridor within 3 s at a place the ego reaches around then, or a red or yellow signal
-it can still stop for.
+to enter the corridor within 3 s at a place the ego reaches around then, a road user the ego would
+meet within 1.2 s if both drove straight on (the constant-velocity time to collision the suite's
+criteria measure: in a turn it flags a car waiting beside the exit lane, which the route corridor
+does not), or a red or yellow signal it can still stop for.
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..episode import times_to_collision
 from ..geometry import wrap_angle
 from .base import Mission
 from .steering import pure_pursuit
@@ -34,18 +37,22 @@ _LAT_ACCEL = 1.5  # m/s² in bends
 _CURVE_DECEL = 2.0  # m/s² braking before a bend
 _STOP_DECEL = 5.0  # a signal closer than v²/(2·this) is passed rather than braked for
 _JERK = 12.0  # m/s³, the most the planner's command changes by
+_STOP_JERK = 6.0  # m/s³: braking eases off as sqrt(2 · this · v); the last step before rest still jolts by about 2× this
+_GUARD_TTC_S = 1.2  # a road user met sooner than this on straight lines is a blocker
 
 
 @dataclass(frozen=True)
 class Obstacles:
-    """Road users in the ego frame: centres ``xy`` (N, 2) m, ``length``/``width`` (N,) m, and
-    predicted centres ``future`` (N, T, 2) at ``times`` (T,) s from now."""
+    """Road users in the ego frame: centres ``xy`` (N, 2) m, ``length``/``width`` (N,) m,
+    predicted centres ``future`` (N, T, 2) at ``times`` (T,) s from now, and headings ``yaw`` (N,)
+    rad where known (else taken from the predicted motion)."""
 
     xy: np.ndarray
     length: np.ndarray
     width: np.ndarray
     future: np.ndarray
     times: np.ndarray
+    yaw: np.ndarray | None = None
 
 
 def oracle_obstacles(obs: dict[str, np.ndarray], info) -> Obstacles:
@@ -55,7 +62,8 @@ def oracle_obstacles(obs: dict[str, np.ndarray], info) -> Obstacles:
     rows = rows[rows[:, 0] > 0.5]
     xy, v = rows[:, 2:4].astype(np.float64), rows[:, 7:9].astype(np.float64)
     future = xy[:, None, :] + v[:, None, :] * _FUTURE_T[None, :, None]
-    return Obstacles(xy, rows[:, 5].astype(np.float64), rows[:, 6].astype(np.float64), future, _FUTURE_T)
+    yaw = rows[:, 4].astype(np.float64)
+    return Obstacles(xy, rows[:, 5].astype(np.float64), rows[:, 6].astype(np.float64), future, _FUTURE_T, yaw)
 
 
 def _path_coords(path: np.ndarray, s_path: np.ndarray, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -94,8 +102,8 @@ class RulePlanner:
             steer = pure_pursuit(m.route, e.x, e.y, e.yaw, e.speed, e.progress_m, wheelbase)
         gap, lead_speed = self._blocker(self.perceive(obs, info), info)
         accel = self._idm(e.speed, self._curve_speed(e.progress_m), gap, lead_speed)
-        if accel < 0.0 and e.speed < 2.0:  # ease off the brake as the car comes to rest: no stopping jerk
-            accel = max(accel, -e.speed)
+        if accel < 0.0:  # ease off the brake as the car comes to rest: no jolt when the speed reaches 0
+            accel = max(accel, -math.sqrt(2.0 * _STOP_JERK * e.speed))
         accel = float(np.clip(accel, *m.limits.accel_mps2))
         # comfort: the command changes by at most _JERK · dt per step (full braking within 0.7 s)
         accel = float(np.clip(accel, self._last_accel - _JERK * 0.1, self._last_accel + _JERK * 0.1))
@@ -130,12 +138,31 @@ class RulePlanner:
                 g = float(s_fut[i, j] - 0.5 * obstacles.length[i] - half_ego)
                 if g < best_gap:
                     best_gap, best_speed = g, 0.0
+        guard = self._guard_gap(obstacles, e.speed)
+        if guard < best_gap:
+            best_gap, best_speed = guard, 0.0
         signal = info.get("next_signal")
         if signal is not None:
             distance, state = signal
             if state in "rRyYu" and distance > e.speed**2 / (2 * _STOP_DECEL) and distance < best_gap:
                 best_gap, best_speed = float(distance) - 1.0, 0.0
         return best_gap, best_speed
+
+    def _guard_gap(self, obstacles: Obstacles, speed: float) -> float:
+        """Metres the ego drives before it meets a road user ahead, both going straight on at
+        constant velocity, if that is within 1.2 s; inf otherwise."""
+        ahead = obstacles.xy[:, 0] > 0.0
+        if speed < 0.5 or not ahead.any():
+            return math.inf
+        velocity = (obstacles.future[ahead, 0] - obstacles.xy[ahead]) / obstacles.times[0]
+        if obstacles.yaw is not None:
+            yaw = obstacles.yaw[ahead]
+        else:
+            yaw = np.where(np.hypot(*velocity.T) > 0.5, np.arctan2(velocity[:, 1], velocity[:, 0]), 0.0)
+        boxes = np.column_stack([obstacles.xy[ahead], obstacles.length[ahead], obstacles.width[ahead], yaw])
+        ego = np.array([0.0, 0.0, self.mission.ego_length, self.mission.ego_width, 0.0])
+        ttc = times_to_collision(ego, np.array([speed, 0.0]), boxes, velocity, horizon_s=_GUARD_TTC_S, dt=0.1)
+        return float(speed * ttc.min())
 
     def _curve_speed(self, progress: float) -> float:
         """The speed to drive now so that every bend in the next 40 m is taken at ≤ 1.5 m/s² lateral
