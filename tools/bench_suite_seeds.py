@@ -58,7 +58,8 @@ def main() -> None:
             failed = [k for k, v in r.verdicts.items() if not v.passed]
             x, y = r.trace.ego_xy[-1]
             row = {"scenario": name, "seed": r.seed, "end": r.end, "failed": failed,
-                   "progress_m": round(float(r.trace.progress_m[-1]), 1), "end_xy": [round(float(x), 1), round(float(y), 1)]}  # fmt: skip
+                   "progress_m": round(float(r.trace.progress_m[-1]), 1),
+                   "end_xy": [round(float(x), 1), round(float(y), 1)]}  # fmt: skip
             rows.append(row)
             print(f"{name:<28} seed {r.seed:<5} {r.end:<11} {'pass' if not failed else 'FAIL ' + ', '.join(failed)}"
                   f"  progress {row['progress_m']} m at {row['end_xy']}", flush=True)  # fmt: skip
