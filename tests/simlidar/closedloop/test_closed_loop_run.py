@@ -1,14 +1,16 @@
 """Closed-loop runs: the careless policy fails the suite's easy scenario and the oracle planner passes
-it; the command writes the documented report and refuses bad input before running anything."""
+it, and every suite scenario on seeds other than the one the suite was made on; the command writes the
+documented report and refuses bad input before running anything."""
 
 import json
 
 import pytest
 
 from simlidar.cli import main
-from simlidar.closedloop.runner import run_scenario
+from simlidar.closedloop.runner import run_episode, run_scenario
+from simlidar.envs import DriveEnv
 from simlidar.policies import make_policy, policy_names
-from simlidar.scenario import load
+from simlidar.scenario import load, suite_scenarios
 
 
 @pytest.mark.parametrize("policy, passes", [("constant-speed", False), ("idle", False), ("planner", True)])
@@ -21,6 +23,22 @@ def test_careless_policies_fail_and_the_oracle_planner_passes_the_easy_scenario(
     else:
         assert result.end == "collision" and not result.verdicts["no_collision"].passed
         assert result.frames is not None and result.frames.ndim == 4
+
+
+# Seeds on which the planner used to strike the corner kerb of a tight right turn (signalised-traffic,
+# stopped-past-junction, red-light-runner) or come within 0.5 s TTC of a car waiting beside the exit lane
+ORACLE_SEEDS = (3, 12)
+
+
+@pytest.mark.parametrize("name", suite_scenarios())
+def test_the_oracle_planner_passes_every_suite_scenario_on_other_seeds(name):
+    env = DriveEnv(load(name), oracle_objects=True)
+    try:
+        results = [run_episode(env, make_policy("planner"), seed, keep_frames=False) for seed in ORACLE_SEEDS]
+    finally:
+        env.close()
+    for r in results:
+        assert r.passed, (r.seed, r.end, {k: v.worst for k, v in r.verdicts.items() if not v.passed})
 
 
 def test_closed_loop_writes_the_report_schema_and_a_failure_animation(tmp_path, capsys):
