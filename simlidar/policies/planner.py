@@ -37,7 +37,7 @@ _LAT_ACCEL = 1.5  # m/s² in bends
 _CURVE_DECEL = 2.0  # m/s² braking before a bend
 _STOP_DECEL = 5.0  # a signal closer than v²/(2·this) is passed rather than braked for
 _JERK = 12.0  # m/s³, the most the planner's command changes by
-_STOP_JERK = 6.0  # m/s³: braking eases off as sqrt(2 · this · v); the last step before rest still jolts by about 2× this
+_STOP_JERK = 6.0  # m/s³: braking eases off as sqrt(2 · this · v); the last step to rest jolts by about twice this
 _GUARD_TTC_S = 1.2  # a road user met sooner than this on straight lines is a blocker
 
 
