@@ -24,7 +24,7 @@ from ..episode import times_to_collision
 from ..geometry import wrap_angle
 from .base import Mission
 from .steering import pure_pursuit
-from .tracking import KerbAwarePursuit
+from .tracking import KerbAwarePursuit, route_headings, route_points
 
 __all__ = ["Obstacles", "RulePlanner", "oracle_obstacles"]
 
@@ -75,9 +75,7 @@ def _path_coords(path: np.ndarray, s_path: np.ndarray, pts: np.ndarray) -> tuple
 
 def _heading_change(route, progress: float, s: np.ndarray, span: float = 5.0) -> np.ndarray:
     """|heading change| (rad) of the route over ``span`` m from each of ``progress + s``."""
-    a = np.array([route.heading_at(progress + v) for v in s])
-    b = np.array([route.heading_at(progress + v + span) for v in s])
-    return np.abs(wrap_angle(b - a))
+    return np.abs(wrap_angle(route_headings(route, progress + s + span) - route_headings(route, progress + s)))
 
 
 class RulePlanner:
@@ -114,7 +112,7 @@ class RulePlanner:
         """(gap m, speed m/s along the route) of the nearest blocker ahead; (inf, 0) if none."""
         m, e = self.mission, info["ego"]
         s_path = np.arange(0.0, _AHEAD_M, 1.0)
-        world = np.array([m.route.point_at(e.progress_m + s) for s in s_path])
+        world = route_points(m.route, e.progress_m + s_path)
         c, s = math.cos(e.yaw), math.sin(e.yaw)
         path = (world - [e.x, e.y]) @ np.array([[c, -s], [s, c]])  # world -> ego frame
         best_gap, best_speed = math.inf, 0.0

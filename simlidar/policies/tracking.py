@@ -23,9 +23,9 @@ from ..world import MapLayers
 from ..world.areas import AreaBit
 from .base import Mission
 
-__all__ = ["KerbAwarePursuit", "lookahead_m"]
+__all__ = ["KerbAwarePursuit", "lookahead_m", "route_headings", "route_points"]
 
-_STEP_M = 0.5  # forward-simulation step along the path
+_STEP_M = 1.0  # forward-simulation step along the path
 _HORIZON_M = 20.0
 _LOOKAHEAD_SCALE = np.array([1.0, 0.75, 0.5, 1.4])  # of the nominal look-ahead
 _OFFSETS_M = np.array([0.0, 0.3, -0.3, 0.6, -0.6, 0.9, -0.9, 1.2, -1.2, 1.6, -1.6])  # left of the route
@@ -39,11 +39,29 @@ def lookahead_m(speed: float) -> float:
     return float(np.clip(3.0 + 0.5 * speed, 4.0, 15.0))
 
 
-def _pursuit(rear: np.ndarray, yaw: np.ndarray, target: np.ndarray, wheelbase: float) -> np.ndarray:
-    """Front-wheel angles (...,) that take rear axles ``rear`` (..., 2) heading ``yaw`` through ``target``."""
-    d = target - rear
-    alpha = np.arctan2(d[..., 1], d[..., 0]) - yaw
-    return np.arctan2(2.0 * wheelbase * np.sin(alpha), np.maximum(np.hypot(d[..., 0], d[..., 1]), 1e-3))
+def route_points(route: RoutePath, s: np.ndarray, offset: np.ndarray | float = 0.0) -> np.ndarray:
+    """Points (..., 2) of ``route`` at arc lengths ``s`` (...,), clamped to it, moved ``offset`` m to
+    the left: :meth:`RoutePath.point_at` for many at once."""
+    s = np.clip(s, 0.0, route.length)
+    xy = np.stack([np.interp(s, route.s, route.points[:, 0]), np.interp(s, route.s, route.points[:, 1])], axis=-1)
+    if np.all(offset == 0.0):
+        return xy
+    heading = route_headings(route, s)
+    return xy + np.asarray(offset)[..., None] * np.stack([-np.sin(heading), np.cos(heading)], axis=-1)
+
+
+def route_headings(route: RoutePath, s: np.ndarray) -> np.ndarray:
+    """Directions of travel (rad) at arc lengths ``s`` (...,): :meth:`RoutePath.heading_at` for many."""
+    k = np.clip(np.searchsorted(route.s, s, side="right") - 1, 0, len(route.points) - 2)
+    d = route.points[k + 1] - route.points[k]
+    return np.arctan2(d[..., 1], d[..., 0])
+
+
+def _pursuit(rx, ry, yaw, tx, ty, wheelbase: float) -> np.ndarray:
+    """Front-wheel angles that take rear axles at (rx, ry) heading ``yaw`` through (tx, ty)."""
+    dx, dy = tx - rx, ty - ry
+    alpha = np.arctan2(dy, dx) - yaw
+    return np.arctan2(2.0 * wheelbase * np.sin(alpha), np.maximum(np.hypot(dx, dy), 1e-3))
 
 
 @dataclass
@@ -74,26 +92,15 @@ class KerbAwarePursuit:
 
     def steer(self, x: float, y: float, yaw: float, speed: float, progress: float, dt: float = 0.1) -> float:
         """The front-wheel command (rad) for an ego whose box centre is at (x, y) heading ``yaw``."""
-        nominal = lookahead_m(speed)
-        look = nominal * _LOOKAHEAD_SCALE[:, None] * np.ones(len(_OFFSETS_M))  # (A, O)
-        offset = np.broadcast_to(_OFFSETS_M, look.shape)
-        best = self._choose(x, y, yaw, speed, progress, look.ravel(), offset.ravel())
-        self.offset = float(offset.ravel()[best])
-        rear = np.array([x - 0.5 * self.wheelbase * math.cos(yaw), y - 0.5 * self.wheelbase * math.sin(yaw)])
-        target = self._targets(np.array([progress + look.ravel()[best]]), np.array([self.offset]))[0]
-        command = float(np.clip(_pursuit(rear, np.array(yaw), target, self.wheelbase), -self.steer_max, self.steer_max))
+        look = (lookahead_m(speed) * _LOOKAHEAD_SCALE[:, None] * np.ones(len(_OFFSETS_M))).ravel()
+        offset = np.tile(_OFFSETS_M, len(_LOOKAHEAD_SCALE))
+        best = self._choose(x, y, yaw, speed, progress, look, offset)
+        self.offset = float(offset[best])
+        rx, ry = x - 0.5 * self.wheelbase * math.cos(yaw), y - 0.5 * self.wheelbase * math.sin(yaw)
+        tx, ty = route_points(self.route, progress + look[best], self.offset)
+        command = float(np.clip(_pursuit(rx, ry, yaw, tx, ty, self.wheelbase), -self.steer_max, self.steer_max))
         self.wheel += float(np.clip(command - self.wheel, -self.steer_rate * dt, self.steer_rate * dt))
         return command
-
-    def _targets(self, s: np.ndarray, offset: np.ndarray) -> np.ndarray:
-        """Route points at arc lengths ``s`` (...,) moved ``offset`` (...,) m to the left: (..., 2)."""
-        r = self.route
-        s = np.clip(s, 0.0, r.length)
-        xy = np.stack([np.interp(s, r.s, r.points[:, 0]), np.interp(s, r.s, r.points[:, 1])], axis=-1)
-        k = np.clip(np.searchsorted(r.s, s, side="right") - 1, 0, len(r.points) - 2)
-        d = r.points[k + 1] - r.points[k]
-        left = np.stack([-d[..., 1], d[..., 0]], axis=-1) / np.linalg.norm(d, axis=-1, keepdims=True)
-        return xy + offset[..., None] * left
 
     def _choose(
         self, x: float, y: float, yaw: float, speed: float, progress: float, look: np.ndarray, offset: np.ndarray
@@ -102,20 +109,23 @@ class KerbAwarePursuit:
         asked for and, within it, stays nearest the route (the nominal one on ties)."""
         n, steps = len(look), int(_HORIZON_M / _STEP_M)
         s = progress + _STEP_M * np.arange(1, steps + 1)  # (T,) where the centre is, about, after each step
-        targets = self._targets(s[:, None] + look, np.broadcast_to(offset, (steps, n)))  # (T, n, 2)
+        targets = route_points(self.route, s[:, None] + look, np.broadcast_to(offset, (steps, n)))  # (T, n, 2)
+        tx, ty = targets[..., 0], targets[..., 1]
         wheel_step = self.steer_rate * _STEP_M / max(speed, 2.0)  # the wheel's travel per step at this speed
-        rear = np.tile([x - 0.5 * self.wheelbase * math.cos(yaw), y - 0.5 * self.wheelbase * math.sin(yaw)], (n, 1))
+        lo, hi = -self.steer_max, self.steer_max
+        rx = np.full(n, x - 0.5 * self.wheelbase * math.cos(yaw))
+        ry = np.full(n, y - 0.5 * self.wheelbase * math.sin(yaw))
         heading, wheel = np.full(n, yaw), np.full(n, self.wheel)
         rears, headings = np.empty((steps, n, 2)), np.empty((steps, n))
-        for i in range(steps):
-            command = np.clip(_pursuit(rear, heading, targets[i], self.wheelbase), -self.steer_max, self.steer_max)
-            wheel = wheel + np.clip(command - wheel, -wheel_step, wheel_step)
+        for i in range(steps):  # np.minimum/maximum: np.clip costs ten times more on arrays this small
+            command = np.minimum(np.maximum(_pursuit(rx, ry, heading, tx[i], ty[i], self.wheelbase), lo), hi)
+            wheel = wheel + np.minimum(np.maximum(command - wheel, -wheel_step), wheel_step)
             turn = _STEP_M * np.tan(wheel) / self.wheelbase
             mid = heading + 0.5 * turn  # along the chord of the step's arc
             chord = _STEP_M * np.sinc(turn / (2.0 * np.pi))
-            rear = rear + chord[:, None] * np.stack([np.cos(mid), np.sin(mid)], axis=-1)
+            rx, ry = rx + chord * np.cos(mid), ry + chord * np.sin(mid)
             heading = heading + turn
-            rears[i], headings[i] = rear, heading
+            rears[i, :, 0], rears[i, :, 1], headings[i] = rx, ry, heading
         c, sn = np.cos(headings), np.sin(headings)
         centre = rears + 0.5 * self.wheelbase * np.stack([c, sn], axis=-1)  # (T, n, 2)
         # every wheel pushed outward by each margin, in the world: (M, T, n, 4, 2)
@@ -126,7 +136,7 @@ class KerbAwarePursuit:
         wy = centre[..., 1, None] + along * sn[..., None] + across * c[..., None]
         on = (self.map.area_bits(np.stack([wx, wy], axis=-1)) & _ROAD) != 0
         clear = on.all(axis=(1, 3))  # (M, n)
-        deviation = np.linalg.norm(centre - self._targets(s, np.zeros(steps))[:, None], axis=-1).sum(axis=0)
+        deviation = np.linalg.norm(centre - route_points(self.route, s)[:, None], axis=-1).sum(axis=0)
         # cost: the route deviation, a little for moving off the last offset (no dithering)
         cost = deviation * _STEP_M + 2.0 * np.abs(offset - self.offset) + 0.5 * np.abs(look - look[0])
         for ok in clear:

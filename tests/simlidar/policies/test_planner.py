@@ -14,6 +14,7 @@ from simlidar.envs import DriveEnv
 from simlidar.envs.ego_control import BicycleLimits, BicycleState, KinematicBicycle
 from simlidar.envs.route import RoutePath
 from simlidar.policies import Mission, RulePlanner
+from simlidar.policies.tracking import route_headings, route_points
 from simlidar.world.areas import AreaBit
 
 LIMITS = BicycleLimits()
@@ -35,6 +36,16 @@ def _planner(route_points) -> RulePlanner:
     planner = RulePlanner()
     planner.reset(Mission(RoutePath.from_points(np.array(route_points)), 4.5, 1.8, LIMITS, 11.11))
     return planner
+
+
+def test_route_points_and_headings_are_point_at_and_heading_at_for_many():
+    route = RoutePath.from_points(np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 30.0]]))
+    s = np.linspace(-3.0, 50.0, 107)  # beyond both ends too: clamped
+    heading = np.array([route.heading_at(v) for v in s])
+    assert np.allclose(route_points(route, s), [route.point_at(v) for v in s])
+    assert np.allclose(route_headings(route, s), heading)
+    left = np.stack([-np.sin(heading), np.cos(heading)], axis=-1)
+    assert np.allclose(route_points(route, s, 1.5), route_points(route, s) + 1.5 * left)
 
 
 def _settled(planner, obs, info, steps=15) -> float:
