@@ -8,7 +8,12 @@ import numpy as np
 
 from ..envs.route import RoutePath
 
-__all__ = ["pure_pursuit"]
+__all__ = ["lookahead_m", "pure_pursuit"]
+
+
+def lookahead_m(speed: float) -> float:
+    """Pure pursuit's look-ahead: ``3 + 0.5 · speed`` m, within 4..15 m."""
+    return float(np.clip(3.0 + 0.5 * speed, 4.0, 15.0))
 
 
 def pure_pursuit(
@@ -16,7 +21,7 @@ def pure_pursuit(
 ) -> float:
     """Front-wheel angle (rad) towards the route point ``3 + 0.5 · speed`` m (clamped to 4..15) ahead
     of ``progress``, for an ego whose box centre is at (x, y) heading ``yaw``."""
-    lookahead = float(np.clip(3.0 + 0.5 * speed, 4.0, 15.0))
+    lookahead = lookahead_m(speed)
     rear = np.array([x - 0.5 * wheelbase * math.cos(yaw), y - 0.5 * wheelbase * math.sin(yaw)])
     target = route.point_at(progress + lookahead)
     d = target - rear

@@ -22,21 +22,17 @@ from ..envs.route import RoutePath
 from ..world import MapLayers
 from ..world.areas import AreaBit
 from .base import Mission
+from .steering import lookahead_m
 
-__all__ = ["KerbAwarePursuit", "lookahead_m", "route_headings", "route_points"]
+__all__ = ["KerbAwarePursuit", "route_headings", "route_points"]
 
 _STEP_M = 1.0  # forward-simulation step along the path
 _HORIZON_M = 20.0
-_LOOKAHEAD_SCALE = np.array([1.0, 0.75, 0.5, 1.4])  # of the nominal look-ahead
+_LOOKAHEAD_SCALE = np.array([1.0, 0.75, 0.5, 1.4])  # of pure pursuit's own look-ahead
 _OFFSETS_M = np.array([0.0, 0.3, -0.3, 0.6, -0.6, 0.9, -0.9, 1.2, -1.2, 1.6, -1.6])  # left of the route
 _MARGINS_M = (0.4, 0.2, 0.0)  # wheel clearance asked for, relaxed in turn when no candidate has it
 _WHEEL_INSET_M = 0.15  # tyre centre inside the body's side, as the env's off-road check has it
 _ROAD = AreaBit.DRIVABLE | AreaBit.CROSSING
-
-
-def lookahead_m(speed: float) -> float:
-    """Pure pursuit's nominal look-ahead: ``3 + 0.5 · speed`` m, within 4..15 m."""
-    return float(np.clip(3.0 + 0.5 * speed, 4.0, 15.0))
 
 
 def route_points(route: RoutePath, s: np.ndarray, offset: np.ndarray | float = 0.0) -> np.ndarray:
@@ -128,7 +124,7 @@ class KerbAwarePursuit:
             rears[i, :, 0], rears[i, :, 1], headings[i] = rx, ry, heading
         c, sn = np.cos(headings), np.sin(headings)
         centre = rears + 0.5 * self.wheelbase * np.stack([c, sn], axis=-1)  # (T, n, 2)
-        # every wheel pushed outward by each margin, in the world: (M, T, n, 4, 2)
+        # every wheel pushed outward by each margin, in the world: (M, T, n, 4) each of x and y
         margins = np.array(_MARGINS_M)
         grown = self.wheels + margins[:, None, None] * np.sign(self.wheels)  # (M, 4, 2)
         along, across = grown[..., 0][:, None, None], grown[..., 1][:, None, None]  # (M, 1, 1, 4)
@@ -137,7 +133,7 @@ class KerbAwarePursuit:
         on = (self.map.area_bits(np.stack([wx, wy], axis=-1)) & _ROAD) != 0
         clear = on.all(axis=(1, 3))  # (M, n)
         deviation = np.linalg.norm(centre - route_points(self.route, s)[:, None], axis=-1).sum(axis=0)
-        # cost: the route deviation, a little for moving off the last offset (no dithering)
+        # cost: the route deviation, plus a little for leaving the last offset (no dithering) and the nominal look-ahead
         cost = deviation * _STEP_M + 2.0 * np.abs(offset - self.offset) + 0.5 * np.abs(look - look[0])
         for ok in clear:
             if ok.any():
