@@ -4,6 +4,7 @@
     .venv/bin/python tools/bench_generate.py --scenario random-town --workers 2 --read
     .venv/bin/python tools/bench_generate.py --memory 10000                    # + RSS over a long run
     .venv/bin/python tools/bench_generate.py --sensor os1-64 --lengths 100,600 --frames 1200   # per-sequence cost
+    .venv/bin/python tools/bench_generate.py --sensor os1-64 --fleet 100      # what the varied fleet's assets cost
 
 Prints one JSON object per measurement. Speed runs generate ``--frames`` frames of the embedded
 default scenario (or ``--scenario``, with ``--sensor`` in place of its own) into temporary
@@ -21,6 +22,7 @@ what starting a sequence costs.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import resource
@@ -130,6 +132,42 @@ def memory(scenario, text: str, frames: int, cache: Path) -> dict:
     }
 
 
+def fleet_cost(scenario, text: str, frames: int, sensor) -> list[dict]:
+    """Two sequences of ``frames`` in this process from an empty cache, with the uniform and with the
+    scenario's fleet: seconds each and the LiDAR assets built for it (the asset store's first run)."""
+    from simlidar.assets.library import AssetLibrary
+    from simlidar.generate.sequence import run_sequence
+
+    built = [0, 0.0]
+    original = AssetLibrary._load_or_build
+
+    def counting(self, key):
+        start = time.perf_counter()
+        try:
+            return original(self, key)
+        finally:
+            built[0] += 1
+            built[1] += time.perf_counter() - start
+
+    AssetLibrary._load_or_build = counting
+    rows = []
+    try:
+        for fleet in ("uniform", "varied"):
+            sc = scenario if fleet == "varied" else dataclasses.replace(scenario, fleet=())
+            plan = make_plan(sc, text, frames=2 * frames, frames_per_sequence=frames, sensor=sensor)
+            with tempfile.TemporaryDirectory() as cache, tempfile.TemporaryDirectory() as out:
+                for i in range(2):
+                    built[:] = [0, 0.0]
+                    start = time.perf_counter()
+                    run_sequence(Path(out), plan, i, 1, Path(cache), lambda n: None)
+                    rows.append({"measure": "fleet", "fleet": fleet, "sequence": i, "frames": frames,
+                                 "seconds": round(time.perf_counter() - start, 2), "assets_built": built[0],
+                                 "asset_seconds": round(built[1], 2)})  # fmt: skip
+    finally:
+        AssetLibrary._load_or_build = original
+    return rows
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenario", default=None, help="scenario name or file (default: the embedded default)")
@@ -140,9 +178,14 @@ def main() -> None:
     parser.add_argument("--read", action="store_true", help="read the last dataset back on one core")
     parser.add_argument("--memory", type=int, default=0, help="frames of the long memory run (0: skip)")
     parser.add_argument("--lengths", default=None, help="A,B: frames/s with sequences of A against B frames, cold")
+    parser.add_argument("--fleet", type=int, default=0, help="N: two N-frame sequences, uniform vs varied fleet")
     args = parser.parse_args()
     scenario = scenarios.load(args.scenario)
     text = scenario.source.read_text()
+    if args.fleet:
+        for row in fleet_cost(scenario, text, args.fleet, args.sensor):
+            print(json.dumps(row), flush=True)
+        return
     if args.lengths:
         sizes = [int(v) for v in args.lengths.split(",")]
         workers = max(int(w) for w in args.workers.split(","))
