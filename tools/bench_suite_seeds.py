@@ -15,24 +15,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import time
 
 from simlidar.closedloop.runner import run_episode
 from simlidar.envs import DriveEnv
+from simlidar.episode.pass_rate import wilson_interval
 from simlidar.policies import make_policy
 from simlidar.scenario import load, suite_scenarios
-
-
-def wilson(passed: int, n: int, z: float = 1.96) -> tuple[float, float]:
-    """The 95 % Wilson score interval of a pass rate: unlike p ± z·sqrt(p(1-p)/n) it stays inside
-    [0, 1] and is not zero-width at 0 or n passes."""
-    if n == 0:
-        return 0.0, 1.0
-    p = passed / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return max(0.0, centre - half), min(1.0, centre + half)
 
 
 def main() -> None:
@@ -64,7 +53,7 @@ def main() -> None:
             print(f"{name:<28} seed {r.seed:<5} {r.end:<11} {'pass' if not failed else 'FAIL ' + ', '.join(failed)}"
                   f"  progress {row['progress_m']} m at {row['end_xy']}", flush=True)  # fmt: skip
         passed = sum(r.passed for r in results)
-        lo, hi = wilson(passed, len(results))
+        lo, hi = wilson_interval(passed, len(results))
         summary[name] = {"passed": passed, "episodes": len(results), "wilson95": [round(lo, 3), round(hi, 3)]}
     wall = time.perf_counter() - t0
     print(f"\npolicy {args.policy}, seeds {args.seed}..{args.seed + args.episodes - 1}, {wall:.0f} s")

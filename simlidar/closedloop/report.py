@@ -2,11 +2,12 @@
 
 ``report.json``::
 
-    {"policy": str, "scenarios": [{"scenario": str, "episodes": int, "passed": int,
+    {"policy": str, "scenarios": [{"scenario": str, "episodes": int, "passed": int, "pass_ci95": [float, float],
        "criteria": {NAME: {"threshold": float, "passed": int, "worst": float|null}},
        "collision_rate": float, "min_ttc_s": float|null, "mean_progress_m": float, "max_jerk": float}]}
 
-``passed`` counts episodes that met every criterion (per criterion: that met it); ``worst`` is the
+``passed`` counts episodes that met every criterion (per criterion: that met it), ``pass_ci95`` is
+the 95 % Wilson interval of the pass rate (simlidar.episode.pass_rate); ``worst`` is the
 worst value over the episodes (the smallest for ``min_ttc_s``, the largest otherwise);
 ``collision_rate`` the share of episodes with a collision or a kerb strike; ``min_ttc_s`` the
 smallest time to collision seen; ``max_jerk`` the largest |jerk| (m/s³). JSON has no infinity: a
@@ -21,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..episode.pass_rate import wilson_interval
 from ..io import atomic_write
 from .runner import EpisodeResult
 
@@ -48,6 +50,7 @@ def scenario_summary(name: str, results: list[EpisodeResult]) -> dict:
         "scenario": name,
         "episodes": len(results),
         "passed": sum(r.passed for r in results),
+        "pass_ci95": [round(v, 3) for v in wilson_interval(sum(r.passed for r in results), len(results))],
         "criteria": criteria,
         "collision_rate": _num(np.mean([r.trace.collided.any() for r in results])) if results else None,
         "min_ttc_s": _num(min(float(r.trace.min_ttc_s.min()) for r in results)) if results else None,
@@ -63,12 +66,14 @@ def _fmt(x) -> str:
 def _markdown(policy: str, summaries: list[dict], failures: dict[str, list[str]]) -> str:
     lines = [f"# Closed-loop report: policy `{policy}`", ""]
     lines += [
-        "| scenario | passed | collision rate | min TTC (s) | mean progress (m) | max jerk (m/s³) |",
-        "|---|---|---|---|---|---|",
+        "| scenario | passed | pass rate, 95 % interval | collision rate | min TTC (s) | mean progress (m) "
+        "| max jerk (m/s³) |",
+        "|---|---|---|---|---|---|---|",
     ]
     for s in summaries:
         lines.append(
-            f"| {s['scenario']} | {s['passed']} / {s['episodes']} | {_fmt(s['collision_rate'])} "
+            f"| {s['scenario']} | {s['passed']} / {s['episodes']} | {s['pass_ci95'][0]:.2f} to {s['pass_ci95'][1]:.2f} "
+            f"| {_fmt(s['collision_rate'])} "
             f"| {_fmt(s['min_ttc_s'])} "
             f"| {_fmt(s['mean_progress_m'])} | {_fmt(s['max_jerk'])} |"
         )

@@ -47,9 +47,10 @@ def test_closed_loop_writes_the_report_schema_and_a_failure_animation(tmp_path, 
     report = json.loads((out / "report.json").read_text())
     assert set(report) == {"policy", "scenarios"} and report["policy"] == "constant-speed"
     (entry,) = report["scenarios"]
-    assert set(entry) == {"scenario", "episodes", "passed", "criteria", "collision_rate", "min_ttc_s",
+    assert set(entry) == {"scenario", "episodes", "passed", "pass_ci95", "criteria", "collision_rate", "min_ttc_s",
                           "mean_progress_m", "max_jerk"}  # fmt: skip
     assert entry["scenario"] == "suite/stopped-vehicle" and entry["episodes"] == 1 and entry["passed"] == 0
+    assert entry["pass_ci95"] == [0.0, 0.793]  # Wilson, 0 of 1
     assert entry["collision_rate"] == 1.0
     assert set(entry["criteria"]) == {
         "no_collision",
