@@ -46,11 +46,12 @@ def scenario_summary(name: str, results: list[EpisodeResult]) -> dict:
             "passed": sum(v.passed for v in verdicts),
             "worst": _num(pick(v.worst for v in verdicts)),
         }
+    passed = sum(r.passed for r in results)
     return {
         "scenario": name,
         "episodes": len(results),
-        "passed": sum(r.passed for r in results),
-        "pass_ci95": [round(v, 3) for v in wilson_interval(sum(r.passed for r in results), len(results))],
+        "passed": passed,
+        "pass_ci95": [round(v, 3) for v in wilson_interval(passed, len(results))],
         "criteria": criteria,
         "collision_rate": _num(np.mean([r.trace.collided.any() for r in results])) if results else None,
         "min_ttc_s": _num(min(float(r.trace.min_ttc_s.min()) for r in results)) if results else None,

@@ -48,7 +48,6 @@ class DatasetSummary:
     boxes: dict[Semantic, int]
     sizes: dict[Semantic, SizeSpread]
     type_sizes: dict[str, SizeSpread]
-    type_class: dict[str, Semantic]
 
 
 def summarize(dataset: Dataset, points: bool = True) -> DatasetSummary:
@@ -69,11 +68,9 @@ def summarize(dataset: Dataset, points: bool = True) -> DatasetSummary:
                 first[key] = (Semantic(int(frame.classes[k])), str(frame.types[k]), frame.boxes[k, 3:6])
     by_class: dict[Semantic, list] = {c: [] for c in ACTOR_CLASSES}
     by_type: dict[str, list] = {}
-    type_class: dict[str, Semantic] = {}
     for cls, fine, size in first.values():
         by_class.setdefault(cls, []).append(size)
         by_type.setdefault(fine, []).append(size)
-        type_class[fine] = cls
 
     def spread(rows: list) -> SizeSpread:
         return SizeSpread(np.array(rows, np.float64).reshape(-1, 3))
@@ -85,5 +82,4 @@ def summarize(dataset: Dataset, points: bool = True) -> DatasetSummary:
         boxes=boxes,
         sizes={c: spread(rows) for c, rows in by_class.items()},
         type_sizes={t: spread(rows) for t, rows in sorted(by_type.items())},
-        type_class=type_class,
     )

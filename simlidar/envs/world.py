@@ -2,8 +2,8 @@
 
 The road network, static world mesh and map layers are made once per process and scenario network;
 the LiDAR (its Embree BVH) and actor meshes when the world is created, and reused by every episode.
-An episode only writes fresh SUMO inputs for its seed (a fraction of a second; kept for the world's
-last few seeds, as a seed's inputs never change) and runs them: it keeps the scenario's network and
+An episode only writes fresh SUMO inputs for its seed (a fraction of a second; the process keeps
+those of its last 8 episodes, as an episode's inputs never change) and runs them: it keeps the scenario's network and
 static world (the scenario's own seed makes them) and varies the rest with the episode seed: traffic,
 the ego's random route, sensor effects.
 

@@ -44,8 +44,7 @@ class RLObservations(gym.ObservationWrapper):
             raise TypeError(f"RLObservations wraps a simlidar DriveEnv, got observation space {src}")
         lidar = src["lidar"]
         self._scale = np.where(lidar.high[:, :1, :1] > 0, 255.0 / lidar.high[:, :1, :1], 0.0).astype(np.float32)
-        self._rows = max(lidar.shape[1], MIN_IMAGE_ROWS)
-        out: dict[str, spaces.Space] = {"lidar": _to_uint8_box(lidar, self._rows)}
+        out: dict[str, spaces.Space] = {"lidar": _to_uint8_box(lidar, max(lidar.shape[1], MIN_IMAGE_ROWS))}
         out["map"] = spaces.Box(0, 255, src["map"].shape, np.uint8)
         bound = float(np.max(np.abs(src["pose"].high[:2, 3])))
         out["pose"] = spaces.Box(

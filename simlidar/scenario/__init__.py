@@ -13,8 +13,7 @@ shipped scenario by name; ``load(path)`` any file. :func:`shipped_scenarios` lis
 
 The parts: :mod:`.records` (the frozen dataclasses), :mod:`.table` (the TOML checker),
 :mod:`.parsers` (one per table), :mod:`.fleet` (the varied fleet's vTypes), :mod:`.catalogue` (the
-shipped scenarios and sensor presets) and
-:mod:`.network` (netgenerate and the network checks). Imports flow one way:
+shipped scenarios and sensor presets) and :mod:`.network` (netgenerate and the network checks). Imports flow one way:
 :mod:`simlidar.sumonet` <- this package <- :mod:`simlidar.traffic`.
 """
 
