@@ -51,3 +51,14 @@ def test_malformed_file_is_named(tmp_path, content, why):
     bad.write_text(content)
     with pytest.raises(NetworkError, match=re.escape(str(bad))):
         read_network(bad)
+
+
+def test_edges_read_in_one_pass_are_the_per_lane_offsets(grid_network):
+    """The edges primed at read (two array passes) are bit for bit what each lane computes alone."""
+    from simlidar.world.polygons import offset_polyline
+
+    for lane in grid_network.lanes:
+        left, right = lane.edges
+        assert not left.flags.writeable and not right.flags.writeable
+        np.testing.assert_array_equal(left, offset_polyline(lane.points, 0.5 * lane.width))
+        np.testing.assert_array_equal(right, offset_polyline(lane.points, -0.5 * lane.width))
