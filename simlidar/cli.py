@@ -254,6 +254,14 @@ def _cmd_info(args: argparse.Namespace) -> None:
     print(f"sensor:    {spec.name}, {spec.rows} x {spec.columns}, {spec.rotation_hz:g} Hz")
     seqs = ", ".join(str(n) for n in m["frames_written"])
     print(f"frames:    {summary.frames} in {summary.sequences} sequence(s) ({seqs}), every {m['frame_period']} s")
+    families = [(s["mixture"]["family"], n) for s, n in zip(m["sequences"], m["frames_written"], strict=True)
+                if "mixture" in s]  # fmt: skip
+    if families:  # a mixture's: how its frames spread over the families
+        counts = {f: [0, 0] for f in sorted({f for f, _ in families})}
+        for f, n in families:
+            counts[f][0] += 1
+            counts[f][1] += n
+        print("families:  " + ", ".join(f"{f} {k} seq / {n} frames" for f, (k, n) in counts.items()))
     if len(summary.points):
         p = summary.points
         print(f"points:    {p.mean():.0f} per sweep (min {p.min()}, max {p.max()})")

@@ -71,7 +71,8 @@ def _cmd_scenarios(args: argparse.Namespace) -> None:
     print(f"{'scenario':<30}{'env id':<44}{'meta-action env id':<48}description")
     for name in shipped_scenarios() + suite_scenarios():
         sc = load(name)
-        print(f"{name:<30}{env_id(name):<44}{env_id(name, 'meta'):<48}{sc.description}")
+        ids = ("(datasets only)", "") if sc.mixture is not None else (env_id(name), env_id(name, "meta"))
+        print(f"{name:<30}{ids[0]:<44}{ids[1]:<48}{sc.description}")
 
 
 def add_commands(sub) -> None:

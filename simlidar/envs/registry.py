@@ -1,4 +1,4 @@
-"""Environment ids: one continuous and one meta-action id per shipped scenario, and vector envs."""
+"""Environment ids: one continuous and one meta-action id per shipped scenario (mixtures aside), and vector envs."""
 
 from __future__ import annotations
 
@@ -6,7 +6,9 @@ import functools
 
 import gymnasium as gym
 
-from ..scenario import DEFAULT_SCENARIO, SUITE_PREFIX, shipped_scenarios, suite_scenarios
+from ..scenario import DEFAULT_SCENARIO, SUITE_PREFIX, scenario_path, shipped_scenarios, suite_scenarios
+from ..scenario.mixture import is_mixture
+from ..scenario.table import read_toml
 
 __all__ = ["env_id", "env_ids", "make_vector_env", "register_all"]
 
@@ -27,8 +29,9 @@ def env_id(scenario: str, action: str = "continuous") -> str:
 
 
 def env_ids() -> dict[str, str]:
-    """Every registered id -> its scenario name."""
-    return {env_id(s, a): s for s in shipped_scenarios() + suite_scenarios() for a in ("continuous", "meta")}
+    """Every registered id -> its scenario name (a mixture has none: its seeds draw other worlds)."""
+    names = [s for s in shipped_scenarios() + suite_scenarios() if not is_mixture(read_toml(scenario_path(s)))]
+    return {env_id(s, a): s for s in names for a in ("continuous", "meta")}
 
 
 def register_all() -> None:

@@ -97,6 +97,12 @@ class ClosedLoopWorld:
         cache_dir: str | Path | None = None,
         replay: bool = False,
     ) -> None:
+        if scenario.mixture is not None:  # its seeds draw other networks: an env keeps one world
+            families = ", ".join(f.scenario.name for f in scenario.mixture.families)
+            raise ScenarioError(
+                f"{scenario.source or scenario.name}: a mixture makes datasets; an environment runs one world: "
+                f"use one of its families ({families})"
+            )
         self.scenario = scenario
         self.ideal = ideal
         self.replay = replay

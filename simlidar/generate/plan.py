@@ -99,9 +99,15 @@ class GenerationPlan:
             "sensor": spec_to_dict(spec),
             "sensor_from": "scenario" if self.sensor is None else "--sensor",
             **weather,
-            "sequences": [{"index": s.index, "seed": s.seed, "frames": s.frames} for s in self.sequences],
+            "sequences": [self._sequence_record(s) for s in self.sequences],
             "software": software_versions(),
         }
+
+    def _sequence_record(self, seq: SequencePlan) -> dict:
+        record = {"index": seq.index, "seed": seq.seed, "frames": seq.frames}
+        if self.scenario.mixture is not None:  # what the sequence's seed drew: family, traffic and speed factors
+            record["mixture"] = self.scenario.with_seed(seq.seed).drawn.as_dict()
+        return record
 
 
 def software_versions() -> dict[str, str]:

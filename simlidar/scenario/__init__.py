@@ -12,8 +12,9 @@ simulation starts or anything is written.
 shipped scenario by name; ``load(path)`` any file. :func:`shipped_scenarios` lists the names.
 
 The parts: :mod:`.records` (the frozen dataclasses), :mod:`.table` (the TOML checker),
-:mod:`.parsers` (one per table), :mod:`.fleet` (the varied fleet's vTypes), :mod:`.catalogue` (the
-shipped scenarios and sensor presets) and :mod:`.network` (netgenerate and the network checks). Imports flow one way:
+:mod:`.parsers` (one per table), :mod:`.mixture` (files of several families drawn per seed),
+:mod:`.fleet` (the varied fleet's vTypes), :mod:`.catalogue` (the shipped scenarios and sensor
+presets) and :mod:`.network` (netgenerate and the network checks). Imports flow one way:
 :mod:`simlidar.sumonet` <- this package <- :mod:`simlidar.traffic`.
 """
 
@@ -35,6 +36,7 @@ from .catalogue import (
     suite_scenarios,
 )
 from .fleet import FLEET_STYLES, fleet_members
+from .mixture import is_mixture, mixture_from_mapping
 from .network import check_scenario_network, generate_network, scenario_network
 from .parsers import SensorCheck, scenario_from_mapping
 from .records import (
@@ -47,6 +49,9 @@ from .records import (
     FleetMember,
     GeneratedNetwork,
     GridLayout,
+    Mixture,
+    MixtureDraw,
+    MixtureFamily,
     Mount,
     Network,
     NetworkFile,
@@ -76,6 +81,9 @@ __all__ = [
     "FleetMember",
     "GeneratedNetwork",
     "GridLayout",
+    "Mixture",
+    "MixtureDraw",
+    "MixtureFamily",
     "Mount",
     "Network",
     "NetworkFile",
@@ -133,7 +141,10 @@ def parse(
     check_network: bool = True,
 ) -> Scenario:
     """Validate parsed TOML, as :func:`load` does a file. Relative file names are relative to
-    ``source``'s directory (or the working directory when there is no source)."""
+    ``source``'s directory (or the working directory when there is no source). A mixture file
+    (:mod:`.mixture`) gives its draw for its own seed."""
+    if is_mixture(data):
+        return mixture_from_mapping(data, source=source, known_sensors=known_sensors, check_network=check_network)
     scenario = scenario_from_mapping(data, source=source, known_sensors=known_sensors)
     if check_network:
         # sumolib and netgenerate only, never simlidar.traffic: that loads libsumo (some 0.3 s),

@@ -12,6 +12,8 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Literal
 
+import numpy as np
+
 from ..episode.criteria import Criteria
 from ..episode.events import ScriptedEvent
 from ..errors import InputError
@@ -28,6 +30,9 @@ __all__ = [
     "GeneratedNetwork",
     "GridLayout",
     "Layout",
+    "Mixture",
+    "MixtureDraw",
+    "MixtureFamily",
     "Mount",
     "Network",
     "NetworkFile",
@@ -262,6 +267,8 @@ class Scenario:
     events:      scripted events of a closed-loop episode, in the file's order (none by default).
     weather:     fog, rain or snow on the LiDAR (simlidar.sensor.weather; clear by default).
     source:      the file it was read from (None for a scenario built in code).
+    mixture:     for a mixture's draw, the mixture (:meth:`with_seed` then draws again); else None.
+    drawn:       for a mixture's draw, what was drawn (family and scales); else None.
     """
 
     name: str
@@ -282,6 +289,8 @@ class Scenario:
     weather: Weather = field(default_factory=Weather)
     description: str = ""
     source: Path | None = None
+    mixture: Mixture | None = None
+    drawn: MixtureDraw | None = None
 
     @property
     def end_time(self) -> float:
@@ -315,7 +324,97 @@ class Scenario:
         return f"{fine}.fleet" if any(name == fine for name, _ in self.fleet) else fine
 
     def with_seed(self, seed: int) -> Scenario:
-        """The same scenario with another seed (e.g. one per dataset shard)."""
+        """The same scenario with another seed (e.g. one per dataset sequence); a mixture's draw for
+        that seed (:meth:`Mixture.draw`: another family, other scales)."""
         if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**31:
             raise ScenarioError(f"{self.name}: seed: expected an integer in [0, 2**31), got {seed!r}")
+        if self.mixture is not None:
+            return self.mixture.draw(seed)
         return replace(self, seed=seed)
+
+
+# The random stream of a mixture's draws, apart from every stream SUMO, the world and the sensor use.
+MIXTURE_STREAM = 0x6D6978
+
+
+@dataclass(frozen=True)
+class MixtureFamily:
+    """One family of a mixture: a complete scenario and its weight (normalised: the weights sum to 1)."""
+
+    scenario: Scenario
+    weight: float
+
+
+@dataclass(frozen=True)
+class MixtureDraw:
+    """What one seed of a mixture drew: the family (its scenario's name), the factor on its traffic
+    (every class's density, per-hour rate and initial count), and the factor on the speed limit of
+    a generated network (None where the family's network is a file, whose speeds are its own)."""
+
+    family: str
+    traffic_scale: float
+    speed_scale: float | None
+
+    def as_dict(self) -> dict:
+        return {"family": self.family, "traffic_scale": self.traffic_scale, "speed_scale": self.speed_scale}
+
+
+@dataclass(frozen=True)
+class Mixture:
+    """Scenarios drawn per seed: each sequence (or episode) of a mixture is one family's scenario
+    with that seed, its traffic and speed limit scaled by factors drawn uniformly from the ranges.
+
+    The mixture's own duration, ROI, sensor, weather, name and source replace the family's, so that
+    every sequence of one dataset has the same sensor, ROI and frame rate; the rest (network,
+    traffic, ego, warm-up, fleet, SUMO options) is the family's.
+    """
+
+    name: str
+    description: str
+    seed: int
+    duration: float
+    roi: float
+    sensor: SensorChoice
+    weather: Weather
+    families: tuple[MixtureFamily, ...]
+    traffic_scale: tuple[float, float] = (1.0, 1.0)
+    speed_scale: tuple[float, float] = (1.0, 1.0)
+    source: Path | None = None
+
+    def draw(self, seed: int) -> Scenario:
+        """The scenario of ``seed``: family, traffic and speed factors from one generator of ``seed``
+        (in that order), so the same seed always draws the same, whatever else is drawn."""
+        rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed, spawn_key=(MIXTURE_STREAM,))))
+        weights = np.array([f.weight for f in self.families])
+        family = self.families[int(rng.choice(len(weights), p=weights / weights.sum()))].scenario
+        traffic_scale = round(float(rng.uniform(*self.traffic_scale)), 4)
+        speed_scale = round(float(rng.uniform(*self.speed_scale)), 4)
+        network = family.network
+        if isinstance(network, GeneratedNetwork):
+            network = replace(network, speed=round(network.speed * speed_scale, 3))
+
+        def scaled(d: Demand) -> Demand:
+            return replace(
+                d, density=d.density * traffic_scale, per_hour=d.per_hour * traffic_scale,
+                initial=round(d.initial * traffic_scale),
+            )  # fmt: skip
+
+        t = family.traffic
+        drawn = MixtureDraw(
+            family.name, traffic_scale, speed_scale if isinstance(family.network, GeneratedNetwork) else None
+        )
+        return replace(
+            family,
+            name=self.name,
+            description=self.description,
+            seed=seed,
+            duration=self.duration,
+            roi=self.roi,
+            sensor=self.sensor,
+            weather=self.weather,
+            network=network,
+            traffic=Traffic(scaled(t.vehicles), scaled(t.bicycles), scaled(t.pedestrians)),
+            source=self.source,
+            mixture=self,
+            drawn=drawn,
+        )

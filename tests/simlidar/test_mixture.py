@@ -1,0 +1,139 @@
+"""Mixtures: families drawn per seed, reproducibly, with scaled traffic and speed limits."""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+from simlidar import scenario as scenarios
+from simlidar.scenario import GeneratedNetwork, NetworkFile, ScenarioError
+
+TINY = Path(__file__).parents[1] / "data" / "tiny-test.toml"
+
+
+@pytest.fixture(scope="module")
+def mixture():
+    return scenarios.load("mixture", check_network=False)
+
+
+def test_the_shipped_mixture_reads_with_weights_normalised(mixture):
+    m = mixture.mixture
+    assert [f.scenario.name for f in m.families] == [
+        "urban-grid", "random-town", "radial", "dense-intersection", "arterial",
+    ]  # fmt: skip
+    assert sum(f.weight for f in m.families) == pytest.approx(1.0)
+    assert mixture.drawn is not None and mixture.name == "mixture"
+    assert mixture == m.draw(m.seed)  # reading gives the mixture's own seed's draw
+
+
+def test_the_same_seed_draws_the_same(mixture):
+    assert mixture.with_seed(123) == mixture.with_seed(123)
+    assert mixture.with_seed(123).with_seed(9) == mixture.with_seed(9)  # a draw draws again
+
+
+def test_families_are_drawn_by_their_weights(mixture):
+    seeds = range(3000)
+    counts = Counter(mixture.mixture.draw(s).drawn.family for s in seeds)
+    for family in mixture.mixture.families:
+        assert counts[family.scenario.name] / len(seeds) == pytest.approx(family.weight, abs=0.03)
+
+
+def test_a_draw_is_its_family_scaled(mixture):
+    families = {f.scenario.name: f.scenario for f in mixture.mixture.families}
+    seen = set()
+    for seed in range(40):
+        s = mixture.with_seed(seed)
+        d, fam = s.drawn, families[s.drawn.family]
+        seen.add(d.family)
+        assert 0.6 <= d.traffic_scale <= 1.4
+        for (_, got), (_, base) in zip(s.traffic.items(), fam.traffic.items(), strict=True):
+            assert got.density == pytest.approx(base.density * d.traffic_scale)
+            assert got.initial == round(base.initial * d.traffic_scale)
+        if isinstance(fam.network, GeneratedNetwork):
+            assert 0.8 <= d.speed_scale <= 1.2
+            assert s.network.speed == pytest.approx(fam.network.speed * d.speed_scale, abs=1e-3)
+            assert s.network.layout == fam.network.layout
+        else:
+            assert isinstance(s.network, NetworkFile) and s.network == fam.network and d.speed_scale is None
+        # the mixture's sensor, ROI and duration; the family's world, ego and warm-up
+        assert (s.sensor, s.roi, s.duration, s.seed) == (mixture.sensor, 100.0, 60.0, seed)
+        assert (s.ego, s.warmup, s.fleet) == (fam.ego, fam.warmup, fam.fleet)
+    assert len(seen) >= 4
+
+
+def _write(tmp_path: Path, body: str) -> Path:
+    path = tmp_path / "mix.toml"
+    path.write_text(body)
+    return path
+
+
+@pytest.mark.parametrize(
+    "body, culprit",
+    [
+        ("[mixture]\nfamilies = { nowhere = 1.0 }\n", "mixture.families.nowhere: unknown scenario 'nowhere'"),
+        ("[mixture]\nfamilies = { urban-grid = -1.0 }\n", "mixture.families.urban-grid: expected a number > 0"),
+        ("[mixture]\nfamilies = { urban-grid = 0 }\n", "mixture.families.urban-grid: expected a number > 0"),
+        ("[mixture]\nfamilies = {}\n", "mixture.families: expected at least one family"),
+        ("[mixture]\nfamilies = { urban-grid = 1 }\ntraffic_scale = [1.4, 0.6]\n", "mixture.traffic_scale"),
+        ("[mixture]\nfamilies = { urban-grid = 1 }\nspeed_scale = 1.2\n", "mixture.speed_scale"),
+        ("[mixture]\nfamilies = { urban-grid = 1 }\nspeed_scale = [0, 1]\n", "mixture.speed_scale"),
+        ("[mixture]\nfamilies = { urban-grid = 1 }\nweights = 2\n", "unknown key 'mixture.weights'"),
+        ('[mixture]\nfamilies = { "mixture" = 1 }\n', "a family cannot itself be a mixture"),
+        ('[mixture]\nfamilies = { urban-grid = 1 }\n[network]\ngenerator = "grid"\n', "unknown key 'network'"),
+        ("[mixture]\n", "missing required key 'mixture.families'"),
+    ],
+)
+def test_bad_mixtures_are_refused_with_the_key(tmp_path, body, culprit):
+    path = _write(tmp_path, body)
+    with pytest.raises(ScenarioError, match="^" + str(path).replace(".", r"\.") + r": .*") as err:
+        scenarios.load(path, check_network=False)
+    assert culprit in str(err.value)
+    assert "\n" not in str(err.value)
+
+
+def test_an_env_refuses_a_mixture(mixture):
+    from simlidar.envs.world import ClosedLoopWorld
+
+    with pytest.raises(ScenarioError, match=r"a mixture makes datasets.*urban-grid, random-town"):
+        ClosedLoopWorld(mixture)
+
+
+def test_a_mixture_dataset_records_each_sequences_draw(tmp_path, world_cache):
+    """Two families (the tiny scenario and a copy on a different grid), drawn per sequence; the
+    manifest says which, and `info` counts them."""
+    other = tmp_path / "tiny-other.toml"
+    other.write_text(
+        TINY.read_text().replace('name = "tiny-test"', 'name = "tiny-other"').replace("x_number = 3", "x_number = 2")
+    )
+    path = _write(
+        tmp_path,
+        f'name = "tiny-mix"\nduration = 1.0\nroi = 80.0\n[mixture]\n'
+        f'families = {{ "{TINY}" = 1, "tiny-other.toml" = 1 }}\ntraffic_scale = [0.8, 1.2]\n',
+    )
+    from simlidar.generate import generate, make_plan
+
+    scenario = scenarios.load(path)
+    plan = make_plan(scenario, path.read_text(), frames=12, frames_per_sequence=3)
+    manifest = generate(tmp_path / "ds", plan, workers=1, cache_dir=world_cache)
+    records = [s["mixture"] for s in manifest["sequences"]]
+    assert records == [scenario.with_seed(s.seed).drawn.as_dict() for s in plan.sequences]
+    assert {r["family"] for r in records} == {"tiny-test", "tiny-other"}  # both drawn in four sequences
+    assert json.loads((tmp_path / "ds" / "manifest.json").read_text())["sequences"] == manifest["sequences"]
+    assert sum(manifest["frames_written"]) == 12
+    # a sequence's SUMO network is its family's: a 3 x 3 grid or a 2 x 3 one
+    junctions = {}
+    for i, r in enumerate(records):
+        text = (tmp_path / "ds" / f"seq-{i:04d}" / "sumo" / "network.net.xml").read_text()
+        junctions.setdefault(r["family"], set()).add(text.count("<junction "))
+    assert all(len(v) == 1 for v in junctions.values())
+    assert junctions["tiny-test"] != junctions["tiny-other"]
+
+
+def test_a_family_alone_is_unchanged_by_the_mixture(mixture):
+    """The families are the shipped scenarios themselves: reading one alone gives the same record."""
+    family = next(f.scenario for f in mixture.mixture.families if f.scenario.name == "urban-grid")
+    assert family == replace(scenarios.load("urban-grid", check_network=False))
