@@ -6,6 +6,7 @@
 #   bash tools/quickstart.sh
 #   OUT=out/mine STEPS=2000 TRAIN_FRAMES=2400 bash tools/quickstart.sh
 #   OUT=out/mine MINUTES=30 bash tools/quickstart.sh      # a time budget instead of STEPS
+#   OUT=out/mix SCENARIO=mixture bash tools/quickstart.sh   # another scenario (here: five families)
 #
 # A step budget trains the same model on any machine as fast or as slow (data, order, augmentation and
 # initialisation are functions of the seed and the step), so the figures it prints reproduce; a time
@@ -16,6 +17,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
 OUT=${OUT:-out/quickstart}
+SCENARIO=${SCENARIO:-urban-grid}
 STEPS=${STEPS:-340}  # about 9 minutes on 2 CPU cores
 MINUTES=${MINUTES:-}
 TRAIN_FRAMES=${TRAIN_FRAMES:-800}
@@ -24,8 +26,8 @@ PRECISION=${PRECISION:-}
 bin=.venv/bin
 
 # Training and validation come from different seeds: other traffic, other pedestrians, other places.
-$bin/simlidar generate --out "$OUT/train" --frames "$TRAIN_FRAMES" --frames-per-sequence 200 --seed 1 --workers 2
-$bin/simlidar generate --out "$OUT/val" --frames "$VAL_FRAMES" --frames-per-sequence 100 --seed 1001 --workers 2
+$bin/simlidar generate "$SCENARIO" --out "$OUT/train" --frames "$TRAIN_FRAMES" --frames-per-sequence 200 --seed 1 --workers 2
+$bin/simlidar generate "$SCENARIO" --out "$OUT/val" --frames "$VAL_FRAMES" --frames-per-sequence 100 --seed 1001 --workers 2
 
 resume=()
 [ -f "$OUT/run/last.pt" ] && resume=(--resume)
