@@ -14,6 +14,9 @@ from ..errors import UsageError
 __all__ = ["add_commands"]
 
 _COMPARE = ("planner", "planner-model")
+# A grid sweep runs one episode per point unless --episodes says otherwise; past this many points a
+# typo (a list of 100 values where 10 were meant) would run for days, so it must be asked for.
+MAX_SWEEP_EPISODES = 1000
 
 
 def _scenario_names(args_scenarios: list[str]) -> list[str]:
@@ -25,19 +28,42 @@ def _scenario_names(args_scenarios: list[str]) -> list[str]:
     return names
 
 
+def _episodes(name: str, scenario, episodes: int | None) -> int:
+    """How many episodes of ``scenario`` to run: ``--episodes``, or else one per point of its grid sweep
+    (1 without one), at most :data:`MAX_SWEEP_EPISODES`."""
+    from ..episode import Grid, grid_size
+
+    if episodes is not None:
+        return episodes
+    size = grid_size(scenario.events)
+    if size > MAX_SWEEP_EPISODES:
+        lists = " x ".join(
+            f"events[{i}].{p.name} {len(p.sweep.values)}"
+            for i, e in enumerate(scenario.events)
+            for p in e.swept
+            if isinstance(p.sweep, Grid)
+        )
+        raise UsageError(
+            f"scenario {name} ({scenario.source or 'built in code'}): its grid sweep has {size:,} points ({lists}), "
+            f"more than {MAX_SWEEP_EPISODES:,} episodes: give --episodes N to run N of them"
+        )
+    return size
+
+
 def _cmd_closed_loop(args: argparse.Namespace) -> None:
     from ..policies import make_policy
     from ..scenario import load
     from .report import write_report
     from .runner import run_scenario
 
-    if args.episodes < 1:
+    if args.episodes is not None and args.episodes < 1:
         raise UsageError(f"--episodes must be at least 1, got {args.episodes}")
     names = _scenario_names(args.scenario)
     scenarios = {name: load(name) for name in names}  # every file validated before anything runs
     for name, sc in scenarios.items():
         if not sc.criteria.names:
             raise UsageError(f"scenario {name}: it sets no [criteria], so there is nothing to pass or fail")
+    episodes = {name: _episodes(name, sc, args.episodes) for name, sc in scenarios.items()}
     if args.compare:
         if args.checkpoint is None:
             raise UsageError("--compare runs the planner on ground truth and on the model: it needs --checkpoint")
@@ -49,10 +75,11 @@ def _cmd_closed_loop(args: argparse.Namespace) -> None:
     for policy in policies:
         results = {}
         for name, sc in scenarios.items():
-            results[name] = run_scenario(sc, policy, args.episodes, args.seed)
+            results[name] = run_scenario(sc, policy, episodes[name], args.seed)
             for r in results[name]:
                 verdict = "pass" if r.passed else "FAIL " + ", ".join(k for k, v in r.verdicts.items() if not v.passed)
-                print(f"{policy.name:<14} {name:<28} seed {r.seed:<5} {r.end:<11} {verdict}", flush=True)
+                drawn = "  " + ", ".join(f"{k} = {v:.3g}" for k, v in r.params.items()) if r.params else ""
+                print(f"{policy.name:<14} {name:<28} seed {r.seed:<5} {r.end:<11} {verdict}{drawn}", flush=True)
         target = out / policy.name if args.compare else out
         reports.append(write_report(target, policy.name, results))
     if args.compare:
@@ -83,7 +110,13 @@ def add_commands(sub) -> None:
     cl.add_argument("--policy", default="planner", help=f"one of {', '.join(policy_names())} (default planner)")
     cl.add_argument("--checkpoint", default=None, help="MVFuseNet checkpoint or run directory (for planner-model)")
     cl.add_argument("--device", default="cpu", help="device of the model (default cpu)")
-    cl.add_argument("--episodes", type=int, default=1, help="episodes per scenario (default 1)")
+    cl.add_argument(
+        "--episodes",
+        type=int,
+        default=None,
+        help="episodes per scenario, each drawing its swept event parameters from its seed (default 1, or one "
+        f"per point of a scenario's grid sweep, up to {MAX_SWEEP_EPISODES})",
+    )
     cl.add_argument("--seed", type=int, default=0, help="seed of the first episode; the next ones count up (default 0)")
     cl.add_argument("--out", required=True, help="report directory")
     cl.add_argument("--compare", action="store_true", help="planner on ground truth and on the model, side by side")

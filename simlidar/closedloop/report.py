@@ -8,8 +8,11 @@
        "collision_rate": float, "min_ttc_s": float|null, "mean_progress_m": float, "max_jerk": float,
        "driving_score": float, "route_completion": float, "infraction_penalty": float,
        "infractions": {INFRACTION: int},
+       "swept": [KEY], "failing_draws": [{"seed": int, "params": {KEY: float}, "failed": [NAME]}],
+       "plot": str|null,
        "runs": [{"seed": int, "end": str, "passed": bool, "driving_score": float, "route_completion": float,
-                 "infraction_penalty": float, "infractions": {INFRACTION: int}, "off_route_fraction": float}]}]}
+                 "infraction_penalty": float, "infractions": {INFRACTION: int}, "off_route_fraction": float,
+                 "params": {KEY: float}}]}]}
 
 ``passed`` counts episodes that met every criterion (per criterion: that met it), ``pass_ci95`` is
 the 95 % Wilson interval of the pass rate (simlidar.episode.pass_rate); ``worst`` is the
@@ -23,6 +26,12 @@ completion R times the infraction penalty P; a scenario's ``driving_score``, ``r
 and ``infraction_penalty`` are the means over its episodes, its ``infractions`` the counts summed
 over them (INFRACTION: collisions_pedestrian, collisions_vehicle, collisions_static, red_lights,
 stop_signs); the top-level ``driving_score`` is the mean over every episode of every scenario.
+
+Swept event parameters (simlidar.episode.draws): KEY is the parameter's key in the scenario file,
+``events[0].gap_m``. Each run's ``params`` are the values its episode drew (``{}`` with nothing
+swept, exactly as drawn); ``swept`` lists the keys; ``failing_draws`` has every failed episode's
+seed, values and failed criteria; ``plot`` is the PNG of pass/fail over the swept parameters
+(``plots/<scenario>.png``, relative to the report) where one or two are swept, else null.
 """
 
 from __future__ import annotations
@@ -37,6 +46,7 @@ from ..episode.pass_rate import wilson_interval
 from ..episode.score import PENALTIES
 from ..io import atomic_write
 from .runner import EpisodeResult
+from .sweep_plot import pass_fail_png
 
 __all__ = ["compare_markdown", "scenario_summary", "write_report"]
 
@@ -59,6 +69,7 @@ def _run(r: EpisodeResult) -> dict:
         "infraction_penalty": round(score.penalty, 4),
         "infractions": score.infractions.counts(),
         "off_route_fraction": round(score.infractions.off_route_fraction, 4),
+        "params": dict(r.params),
     }
 
 
@@ -78,6 +89,12 @@ def scenario_summary(name: str, results: list[EpisodeResult]) -> dict:
             "worst": _num(pick(v.worst for v in verdicts)),
         }
     passed = sum(r.passed for r in results)
+    swept = list(dict.fromkeys(k for r in results for k in r.params))
+    failing = [
+        {"seed": r.seed, "params": dict(r.params), "failed": [k for k, v in r.verdicts.items() if not v.passed]}
+        for r in results
+        if not r.passed
+    ]
     return {
         "scenario": name,
         "episodes": len(results),
@@ -92,6 +109,9 @@ def scenario_summary(name: str, results: list[EpisodeResult]) -> dict:
         "route_completion": _mean([r.score.route_completion for r in results]),
         "infraction_penalty": _mean([r.score.penalty for r in results]),
         "infractions": {k: sum(r.score.infractions.counts()[k] for r in results) for k in PENALTIES},
+        "swept": swept,
+        "failing_draws": failing,
+        "plot": None,
         "runs": [_run(r) for r in results],
     }
 
@@ -118,6 +138,18 @@ def _infraction_text(counts: dict[str, int], off_route: float = 0.0) -> str:
     return ", ".join(parts) or "—"
 
 
+def _drawn(x: float | None) -> str:
+    return "—" if x is None else f"{x:.4g}"
+
+
+def _failing_text(failing: list[dict]) -> str:
+    """``seed 3 (events[0].gap_m 4.21: no_collision)``, one per failed episode."""
+    return "; ".join(
+        f"seed {f['seed']} ({', '.join(f'{k} {_drawn(v)}' for k, v in f['params'].items())}: {', '.join(f['failed'])})"
+        for f in failing
+    )
+
+
 def _markdown(policy: str, summaries: list[dict], failures: dict[str, list[str]], mean_score: float | None) -> str:
     lines = [f"# Closed-loop report: policy `{policy}`", ""]
     lines += [
@@ -141,17 +173,24 @@ def _markdown(policy: str, summaries: list[dict], failures: dict[str, list[str]]
         lines += ["", f"## {s['scenario']}", "", "| criterion | threshold | passed | worst |", "|---|---|---|---|"]
         for name, c in s["criteria"].items():
             lines.append(f"| {name} | {_fmt(c['threshold'])} | {c['passed']} / {s['episodes']} | {_fmt(c['worst'])} |")
+        swept = s["swept"]
         lines += [
             "",
-            "| seed | end | passed | driving score | route completion | infraction penalty | infractions |",
-            "|---|---|---|---|---|---|---|",
+            "| seed | end | passed | driving score | route completion | infraction penalty | infractions |"
+            + "".join(f" {k} |" for k in swept),
+            "|---|---|---|---|---|---|---|" + "---|" * len(swept),
         ]
         for run in s["runs"]:
             lines.append(
                 f"| {run['seed']} | {run['end']} | {'yes' if run['passed'] else 'no'} | {run['driving_score']:.3f} "
                 f"| {run['route_completion']:.2f} | {run['infraction_penalty']:.2f} "
                 f"| {_infraction_text(run['infractions'], run['off_route_fraction'])} |"
+                + "".join(f" {_drawn(run['params'].get(k))} |" for k in swept)
             )
+        if swept:
+            lines += ["", f"Failing draws: {_failing_text(s['failing_draws']) or 'none'}."]
+        if s["plot"]:
+            lines += ["", f"![pass/fail over {', '.join(swept)}]({s['plot']})"]
         for gif in failures.get(s["scenario"], []):
             lines += ["", f"![failure]({gif})"]
     return "\n".join(lines) + "\n"
@@ -171,7 +210,16 @@ def write_report(out: str | Path, policy: str, results: dict[str, list[EpisodeRe
     out.mkdir(parents=True, exist_ok=True)
     summaries, failures = [], {}
     for name, episodes in results.items():
-        summaries.append(scenario_summary(name, episodes))
+        summary = scenario_summary(name, episodes)
+        if 1 <= len(summary["swept"]) <= 2 and episodes:
+            keys = tuple(summary["swept"])
+            values = np.array([[r.params.get(k, np.nan) for k in keys] for r in episodes], float)
+            png = pass_fail_png(name, keys, values, np.array([r.passed for r in episodes]))
+            summary["plot"] = f"plots/{name.replace('/', '-')}.png"
+            (out / "plots").mkdir(exist_ok=True)
+            with atomic_write(out / summary["plot"]) as f:
+                f.write(png)
+        summaries.append(summary)
         for r in episodes:
             if not r.passed and r.frames is not None:
                 gif = f"failures/{name.replace('/', '-')}-seed{r.seed}-{r.end}.gif"

@@ -5,17 +5,18 @@ Imports the environments (SUMO, Embree); the package's ``__init__`` does not imp
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
 
 from ..envs import DriveEnv
-from ..episode import CriterionResult, DrivingScore, EpisodeTrace, evaluate_criteria, score_episode
+from ..episode import CriterionResult, DrivingScore, EpisodeTrace, draw_events, evaluate_criteria, score_episode
 from ..policies import Mission
 from ..scenario import GeneratedNetwork, Scenario
 
-__all__ = ["EpisodeResult", "mission_of", "route_to_complete", "run_episode", "run_scenario"]
+__all__ = ["EpisodeResult", "episode_scenario", "mission_of", "route_to_complete", "run_episode", "run_scenario"]
 
 FRAME_EVERY = 2  # steps between the BEV frames kept for a failure's animation
 FRAMES_KEPT = 40  # the last 8 s of a failed episode
@@ -25,7 +26,8 @@ _DEFAULT_SPEED_LIMIT = 13.89  # m/s, when the network is a file (its own limits 
 @dataclass(frozen=True, eq=False)
 class EpisodeResult:
     """One episode: its seed, how it ended, its trace, each criterion's verdict, its driving score,
-    and (for a failure) BEV frames of its end (F, H, W, 3) uint8."""
+    (for a failure) BEV frames of its end (F, H, W, 3) uint8, and the values its swept event
+    parameters took (key such as ``events[0].gap_m`` to value, in the file's order; empty if none)."""
 
     scenario: str
     seed: int
@@ -34,6 +36,7 @@ class EpisodeResult:
     verdicts: dict[str, CriterionResult]
     frames: np.ndarray | None
     score: DrivingScore
+    params: Mapping[str, float] = field(default_factory=dict)
 
     @property
     def passed(self) -> bool:
@@ -83,8 +86,21 @@ def _trace_row(info: dict) -> tuple:
     )
 
 
-def run_episode(env, policy, seed: int, keep_frames: bool = True) -> EpisodeResult:
-    """Reset ``env`` with ``seed`` and drive ``policy`` until the episode ends."""
+def episode_scenario(scenario: Scenario, seed: int, point: int = 0) -> tuple[Scenario, dict[str, float]]:
+    """The scenario an episode of ``seed`` at grid point ``point`` plays, its swept event parameters
+    drawn (:func:`simlidar.episode.draw_events`), and the values they took. A scenario with nothing
+    swept comes back as it is (the same object) with no values."""
+    drawn = draw_events(scenario.events, seed, point)
+    if drawn.events is scenario.events:
+        return scenario, {}
+    return replace(scenario, events=drawn.events), dict(drawn.values)
+
+
+def run_episode(
+    env, policy, seed: int, keep_frames: bool = True, params: Mapping[str, float] | None = None
+) -> EpisodeResult:
+    """Reset ``env`` with ``seed`` and drive ``policy`` until the episode ends. ``params``: the values
+    of the swept parameters ``env``'s scenario was drawn with, recorded in the result."""
     obs, info = env.reset(seed=seed)
     mission = mission_of(env)
     policy.reset(mission)
@@ -124,15 +140,28 @@ def run_episode(env, policy, seed: int, keep_frames: bool = True) -> EpisodeResu
     score = score_episode(trace, route_to_complete(scenario), duration_s=scenario.duration)
     failed = not all(v.passed for v in verdicts.values())
     kept = np.stack(frames[-FRAMES_KEPT:]) if keep_frames and failed and frames else None
-    return EpisodeResult(scenario.name, seed, end, trace, verdicts, kept, score)
+    return EpisodeResult(scenario.name, seed, end, trace, verdicts, kept, score, dict(params or {}))
 
 
-def run_scenario(scenario: Scenario, policy, episodes: int, seed: int, **env_kwargs) -> list[EpisodeResult]:
-    """``episodes`` episodes of ``scenario`` (seeds ``seed``, ``seed + 1``, ...) in one env."""
+def run_scenario(
+    scenario: Scenario, policy, episodes: int, seed: int, *, keep_frames: bool = True, **env_kwargs
+) -> list[EpisodeResult]:
+    """``episodes`` episodes of ``scenario``: episode ``k`` has seed ``seed + k`` and grid point ``k``,
+    its swept parameters drawn from that seed (:func:`episode_scenario`). A scenario with nothing
+    swept runs in one env; a swept one in an env per episode (the network, world and map are made
+    once per process all the same: some 0.05 s an episode)."""
     # a policy may ask for more of the observation (a model needs the points): ``policy.env_options``
     options = {"oracle_objects": True, **getattr(policy, "env_options", {}), **env_kwargs}
-    env = DriveEnv(scenario, render_mode="rgb_array", **options)
+    env, playing, results = None, None, []
     try:
-        return [run_episode(env, policy, seed + k) for k in range(episodes)]
+        for k in range(episodes):
+            episode, params = episode_scenario(scenario, seed + k, k)
+            if episode is not playing:  # libsumo runs one episode per process: the last env goes first
+                if env is not None:
+                    env.close()
+                env, playing = DriveEnv(episode, render_mode="rgb_array", **options), episode
+            results.append(run_episode(env, policy, seed + k, keep_frames, params))
+        return results
     finally:
-        env.close()
+        if env is not None:
+            env.close()

@@ -1,11 +1,12 @@
 """What a closed-loop episode is made of and judged by, as records and pure functions: the scripted
-events a scenario plays, the trace of an episode, the criteria and their verdicts, the infractions
-and the driving score, time to collision.
+events a scenario plays (and the draws of their swept parameters), the trace of an episode, the
+criteria and their verdicts, the infractions and the driving score, time to collision.
 
 trace = EpisodeTrace(time=..., ego_xy=..., ...)          # per-step arrays of one episode
 results = evaluate_criteria(scenario.criteria, trace)    # {"no_collision": CriterionResult, ...}
 ttc = time_to_collision(ego_bev, ego_v, actor_bevs, actor_vs)
 score = score_episode(trace, route_m=120.0)               # CARLA's driving score: R x P
+drawn = draw_events(scenario.events, seed=3, point=0)     # swept parameters -> plain numbers
 
 Only numpy, and nothing of simlidar above :mod:`simlidar.geometry`: the scenario records, the
 environments and the runner (:mod:`simlidar.closedloop`) all build on it.
@@ -26,6 +27,8 @@ from .criteria import (
     check_stay_on_road,
     evaluate_criteria,
 )
+from .distributions import Choice, Grid, Normal, Sweep, SweptParam, Uniform, ValidRange
+from .draws import DrawnEvents, draw_events, grid_shape, grid_size, param_stream, swept_keys
 from .events import (
     EVENT_KINDS,
     CutIn,
@@ -59,13 +62,17 @@ __all__ = [
     "EVENT_KINDS",
     "OFF_ROUTE_TOLERANCE_M",
     "PENALTIES",
+    "Choice",
     "Criteria",
     "CriterionResult",
     "CutIn",
+    "DrawnEvents",
     "DrivingScore",
     "EpisodeTrace",
     "EventParams",
+    "Grid",
     "Infractions",
+    "Normal",
     "PedestrianCrossing",
     "RedLightRunner",
     "RouteCompletion",
@@ -73,7 +80,11 @@ __all__ = [
     "ScriptedEventKind",
     "Side",
     "StoppedVehicle",
+    "Sweep",
+    "SweptParam",
     "Trigger",
+    "Uniform",
+    "ValidRange",
     "check_max_jerk",
     "check_max_lateral_accel",
     "check_max_off_route",
@@ -83,15 +94,20 @@ __all__ = [
     "check_route_completion",
     "check_stay_on_road",
     "collision_counts",
+    "draw_events",
     "driving_score",
     "evaluate_criteria",
+    "grid_shape",
+    "grid_size",
     "infractions_of",
     "off_route_fraction",
+    "param_stream",
     "red_lights_run",
     "route_completion",
     "score_episode",
     "stop_line_crossings",
     "stop_signs_run",
+    "swept_keys",
     "time_completion",
     "time_to_collision",
     "times_to_collision",

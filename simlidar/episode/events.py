@@ -4,12 +4,18 @@ An event fires once, when its :class:`Trigger` is met: at a time into the episod
 ego comes within a distance of the event's place. Places are metres along the ego's route from
 its start (``at_m``). What each kind does is set by its parameters, one frozen dataclass per
 kind; the environment that plays them out reads them from :attr:`ScriptedEvent.params`.
+
+A numeric parameter may be swept (a distribution or a grid, :mod:`.distributions`): the event then
+lists it in :attr:`ScriptedEvent.swept` and its ``params`` hold the nominal value, until
+:func:`simlidar.episode.draws.draw_events` gives an episode its own numbers.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from typing import Literal
+
+from .distributions import SweptParam
 
 __all__ = [
     "EVENT_KINDS",
@@ -93,11 +99,14 @@ EventParams = CutIn | PedestrianCrossing | StoppedVehicle | RedLightRunner
 @dataclass(frozen=True)
 class ScriptedEvent:
     """One scripted event. ``at_m`` (m along the ego's route from its start) is where it
-    happens; it is None only for a time-triggered cut-in, which happens wherever the ego is."""
+    happens; it is None only for a time-triggered cut-in, which happens wherever the ego is.
+    ``swept``: the parameters given as a distribution or a grid, in file order (empty once drawn);
+    ``at_m``, ``trigger.value`` and ``params`` hold their nominal values meanwhile."""
 
     trigger: Trigger
     params: EventParams
     at_m: float | None = None
+    swept: tuple[SweptParam, ...] = ()
 
     @property
     def kind(self) -> ScriptedEventKind:

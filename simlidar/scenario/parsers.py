@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from ..episode.criteria import CRITERIA_KEYS, Criteria, RouteCompletion
+from ..episode.distributions import SweptParam, ValidRange
 from ..episode.events import (
     EVENT_KINDS,
     CutIn,
@@ -47,6 +48,7 @@ from .records import (
     Traffic,
     VType,
 )
+from .sweeps import swept_number
 from .table import Table, existing_file
 
 __all__ = ["SensorCheck", "scenario_from_mapping"]
@@ -286,14 +288,21 @@ def _criteria(top: Table) -> Criteria:
     )
 
 
-def _trigger(t: Table, duration: float) -> Trigger:
+# -- events: their numeric parameters may be swept (simlidar.scenario.sweeps) ------------------------
+
+_NON_NEGATIVE = ValidRange(low=0.0)
+_POSITIVE = ValidRange(low=0.0, low_open=True)
+
+
+def _trigger(t: Table, duration: float, swept: list[SweptParam]) -> Trigger:
     t.finish({"time_s", "distance_m"})
     if t.has("time_s") == t.has("distance_m"):
         raise ScenarioError(f"{t.where}: {t.prefix}: expected exactly one of 'time_s' or 'distance_m'")
     if t.has("distance_m"):
-        return Trigger("distance", t.number("distance_m", minimum=0.0))
-    time_s = t.number("time_s", minimum=0.0)
-    if time_s >= duration:  # it would never fire
+        return Trigger("distance", swept_number(t, "distance_m", None, _NON_NEGATIVE, swept, "trigger."))
+    valid = ValidRange(low=0.0, high=duration, high_open=True)  # a time at or past the end would never fire
+    time_s = swept_number(t, "time_s", None, valid, swept, "trigger.")
+    if time_s >= duration:
         raise t.fail("time_s", f"a time before the end of the episode (duration = {duration:g} s)", time_s)
     return Trigger("time", time_s)
 
@@ -302,41 +311,41 @@ def _side(t: Table, default: str) -> Any:
     return t.string("side", default, choices=("left", "right"))
 
 
-def _cut_in(t: Table) -> CutIn:
+def _cut_in(t: Table, swept: list[SweptParam]) -> CutIn:
     d = CutIn()
     return CutIn(
-        gap_m=t.number("gap_m", d.gap_m, minimum=0.0, strict=True),
-        speed_mps=t.number("speed_mps", d.speed_mps, minimum=0.0, strict=True),
+        gap_m=swept_number(t, "gap_m", d.gap_m, _POSITIVE, swept),
+        speed_mps=swept_number(t, "speed_mps", d.speed_mps, _POSITIVE, swept),
         side=_side(t, d.side),
         vtype=t.string("vtype", d.vtype, choices=VEHICLE_TYPES),
     )
 
 
-def _pedestrian_crossing(t: Table) -> PedestrianCrossing:
+def _pedestrian_crossing(t: Table, swept: list[SweptParam]) -> PedestrianCrossing:
     d = PedestrianCrossing()
     return PedestrianCrossing(
-        offset_m=t.number("offset_m", d.offset_m, minimum=0.0),
-        speed_mps=t.number("speed_mps", d.speed_mps, minimum=0.0, strict=True),
+        offset_m=swept_number(t, "offset_m", d.offset_m, _NON_NEGATIVE, swept),
+        speed_mps=swept_number(t, "speed_mps", d.speed_mps, _POSITIVE, swept),
         occluder=t.boolean("occluder", d.occluder),
         side=_side(t, d.side),
     )
 
 
-def _stopped_vehicle(t: Table) -> StoppedVehicle:
+def _stopped_vehicle(t: Table, swept: list[SweptParam]) -> StoppedVehicle:
     return StoppedVehicle(vtype=t.string("vtype", StoppedVehicle().vtype, choices=VEHICLE_TYPES))
 
 
-def _red_light_runner(t: Table) -> RedLightRunner:
+def _red_light_runner(t: Table, swept: list[SweptParam]) -> RedLightRunner:
     d = RedLightRunner()
     return RedLightRunner(
-        speed_mps=t.number("speed_mps", d.speed_mps, minimum=0.0, strict=True),
+        speed_mps=swept_number(t, "speed_mps", d.speed_mps, _POSITIVE, swept),
         vtype=t.string("vtype", d.vtype, choices=VEHICLE_TYPES),
         side=_side(t, d.side),
     )
 
 
 # Each kind's parameters: their reader and their keys. The defaults are the dataclasses' own.
-_EVENT_PARAMS: Mapping[str, tuple[Callable[[Table], EventParams], frozenset[str]]] = {
+_EVENT_PARAMS: Mapping[str, tuple[Callable[[Table, list[SweptParam]], EventParams], frozenset[str]]] = {
     "cut-in": (_cut_in, frozenset({"gap_m", "speed_mps", "side", "vtype"})),
     "pedestrian-crossing": (_pedestrian_crossing, frozenset({"offset_m", "speed_mps", "occluder", "side"})),
     "stopped-vehicle": (_stopped_vehicle, frozenset({"vtype"})),
@@ -348,10 +357,11 @@ def _event(t: Table, duration: float) -> ScriptedEvent:
     kind = t.string("kind", choices=EVENT_KINDS)
     reader, keys = _EVENT_PARAMS[kind]
     t.finish({"kind", "trigger", "at_m"} | keys)
-    trigger = _trigger(Table(t.required("trigger"), t.where, t.key("trigger")), duration)
+    swept: list[SweptParam] = []
+    trigger = _trigger(Table(t.required("trigger"), t.where, t.key("trigger")), duration, swept)
     # A time-triggered cut-in happens wherever the ego is; every other event has a place.
     placed = kind != "cut-in" or trigger.kind == "distance"
-    at_m = t.number("at_m", minimum=0.0) if t.has("at_m") else None
+    at_m = swept_number(t, "at_m", None, _NON_NEGATIVE, swept) if t.has("at_m") else None
     if placed and at_m is None:
         raise ScenarioError(
             f"{t.where}: missing required key '{t.key('at_m')}' (where the {kind} happens, in metres along the "
@@ -361,7 +371,10 @@ def _event(t: Table, duration: float) -> ScriptedEvent:
         raise t.fail(
             "at_m", "no place for a cut-in triggered by time (it happens gap_m ahead of the ego, wherever it is)", at_m
         )
-    return ScriptedEvent(trigger=trigger, params=reader(t), at_m=at_m)
+    params = reader(t, swept)
+    order = list(t.data)  # the grid's order is the file's: a swept key's place among the event's keys
+    swept.sort(key=lambda p: order.index(p.name.partition(".")[0]))
+    return ScriptedEvent(trigger=trigger, params=params, at_m=at_m, swept=tuple(swept))
 
 
 def _events(top: Table, duration: float) -> tuple[ScriptedEvent, ...]:
