@@ -4,8 +4,8 @@
         [--scenario suite/cut-in ...] [--json FILE]
 
 Runs every suite scenario (or those named) for ``--episodes`` seeds from ``--seed`` on, as
-``simlidar closed-loop suite --policy P --episodes N --seed S`` does (same env, same seeds, same
-verdicts), but keeps no failure frames. Prints one line per episode (its end, the criteria it failed,
+``simlidar closed-loop suite --policy P --episodes N --seed S`` does (same env, same seeds, the same
+draws of swept event parameters, same verdicts), but keeps no failure frames. Prints one line per episode (its end, the criteria it failed,
 where it ended), then per scenario the pass count with a 95 % Wilson interval: one seed per scenario
 says little about a policy, twenty say whether it passes "nearly always". ``--json`` writes the
 per-episode rows and the summary.
@@ -17,8 +17,7 @@ import argparse
 import json
 import time
 
-from simlidar.closedloop.runner import run_episode
-from simlidar.envs import DriveEnv
+from simlidar.closedloop.runner import run_scenario
 from simlidar.episode.pass_rate import wilson_interval
 from simlidar.policies import make_policy
 from simlidar.scenario import load, suite_scenarios
@@ -38,20 +37,17 @@ def main() -> None:
     rows, summary = [], {}
     t0 = time.perf_counter()
     for name in args.scenario or suite_scenarios():
-        env = DriveEnv(load(name), render_mode="rgb_array", oracle_objects=True, threads=args.threads)
-        try:
-            results = [run_episode(env, policy, args.seed + k, keep_frames=False) for k in range(args.episodes)]
-        finally:
-            env.close()
+        results = run_scenario(load(name), policy, args.episodes, args.seed, keep_frames=False, threads=args.threads)
         for r in results:
             failed = [k for k, v in r.verdicts.items() if not v.passed]
             x, y = r.trace.ego_xy[-1]
             row = {"scenario": name, "seed": r.seed, "end": r.end, "failed": failed,
                    "progress_m": round(float(r.trace.progress_m[-1]), 1),
-                   "end_xy": [round(float(x), 1), round(float(y), 1)]}  # fmt: skip
+                   "end_xy": [round(float(x), 1), round(float(y), 1)], "params": dict(r.params)}  # fmt: skip
             rows.append(row)
             print(f"{name:<28} seed {r.seed:<5} {r.end:<11} {'pass' if not failed else 'FAIL ' + ', '.join(failed)}"
-                  f"  progress {row['progress_m']} m at {row['end_xy']}", flush=True)  # fmt: skip
+                  f"  progress {row['progress_m']} m at {row['end_xy']}"
+                  + "".join(f"  {k} = {v:.3g}" for k, v in r.params.items()), flush=True)  # fmt: skip
         passed = sum(r.passed for r in results)
         lo, hi = wilson_interval(passed, len(results))
         summary[name] = {"passed": passed, "episodes": len(results), "wilson95": [round(lo, 3), round(hi, 3)]}

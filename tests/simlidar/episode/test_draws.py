@@ -64,11 +64,17 @@ def test_each_form_parses_to_its_record_and_the_params_hold_the_nominal_value():
 @pytest.mark.parametrize(
     ("text", "message"),
     [
-        (CUT_IN + "gap_m = { beta = [1, 2] }\n", "events[0].gap_m: expected a number, a list of numbers (a grid sweep)"),
+        (
+            CUT_IN + "gap_m = { beta = [1, 2] }\n",
+            "events[0].gap_m: expected a number, a list of numbers (a grid sweep)",
+        ),
         (CUT_IN + "gap_m = { uniform = [4, 8], normal = [6, 1] }\n", "events[0].gap_m: expected a number, a list"),
         (CUT_IN + "gap_m = { uniform = [12, 4] }\n", "events[0].gap_m.uniform: expected [low, high] with low < high"),
         (CUT_IN + "gap_m = { uniform = [4] }\n", "events[0].gap_m.uniform: expected [low, high], two finite numbers"),
-        (CUT_IN + "speed_mps = { normal = [8, -1.5] }\n", "events[0].speed_mps.normal: expected [mean, std] with std > 0"),
+        (
+            CUT_IN + "speed_mps = { normal = [8, -1.5] }\n",
+            "events[0].speed_mps.normal: expected [mean, std] with std > 0",
+        ),
         (
             CUT_IN + "gap_m = { uniform = [-2, 5] }\n",
             "events[0].gap_m.uniform: expected a range inside gap_m's valid values (> 0), got [-2, 5]",
@@ -76,7 +82,10 @@ def test_each_form_parses_to_its_record_and_the_params_hold_the_nominal_value():
         (CUT_IN + "gap_m = { normal = [-1, 2] }\n", "events[0].gap_m.normal: expected a mean > 0 (draws are truncated"),
         (CUT_IN + "gap_m = [4, 0, 8]\n", "events[0].gap_m[1]: expected a finite number > 0, got 0"),
         (CUT_IN + "gap_m = []\n", "events[0].gap_m: expected a non-empty list of numbers, got []"),
-        (CUT_IN + "gap_m = { choice = [4, 'x'] }\n", "events[0].gap_m.choice[1]: expected a finite number > 0, got 'x'"),
+        (
+            CUT_IN + "gap_m = { choice = [4, 'x'] }\n",
+            "events[0].gap_m.choice[1]: expected a finite number > 0, got 'x'",
+        ),
         (
             CUT_IN.replace("time_s = 3.0", "time_s = { uniform = [1, 20] }"),
             "events[0].trigger.time_s.uniform: expected a range inside time_s's valid values (>= 0 and < 15)",
@@ -108,9 +117,10 @@ def test_each_parameter_has_its_own_stream_so_adding_one_leaves_the_others_draws
     one = events(CUT_IN + "gap_m = { uniform = [4, 12] }\n")
     two = events(CUT_IN + "speed_mps = { normal = [8, 1.5] }\ngap_m = { uniform = [4, 12] }\n")
     for seed in range(5):
-        assert dict(draw_events(one, seed).values)["events[0].gap_m"] == dict(draw_events(two, seed).values)[
-            "events[0].gap_m"
-        ]
+        assert (
+            dict(draw_events(one, seed).values)["events[0].gap_m"]
+            == dict(draw_events(two, seed).values)["events[0].gap_m"]
+        )
     # the stream is numpy's generator seeded with (episode seed, crc32 of the key): a plain reference
     import zlib
 
@@ -119,9 +129,7 @@ def test_each_parameter_has_its_own_stream_so_adding_one_leaves_the_others_draws
 
 
 def test_a_grid_is_the_product_of_its_lists_in_file_order_the_last_fastest_and_points_wrap():
-    evs = events(
-        CUT_IN + "speed_mps = [3, 4]\ngap_m = [5, 8, 11]\n" + STOPPED + "at_m = { uniform = [50, 80] }\n"
-    )
+    evs = events(CUT_IN + "speed_mps = [3, 4]\ngap_m = [5, 8, 11]\n" + STOPPED + "at_m = { uniform = [50, 80] }\n")
     assert swept_keys(evs) == ("events[0].speed_mps", "events[0].gap_m", "events[1].at_m")
     assert grid_shape(evs) == (2, 3) and grid_size(evs) == 6
     points = [dict(draw_events(evs, seed=100 + k, point=k).values) for k in range(8)]
