@@ -6,9 +6,9 @@
 Runs every suite scenario (or those named) for ``--episodes`` seeds from ``--seed`` on, as
 ``simlidar closed-loop suite --policy P --episodes N --seed S`` does (same env, same seeds, the same
 draws of swept event parameters, same verdicts), but keeps no failure frames. Prints one line per
-episode (its end, the criteria it failed, where it ended, its drawn values), then per scenario the pass count with a 95 % Wilson interval: one seed per scenario
-says little about a policy, twenty say whether it passes "nearly always". ``--json`` writes the
-per-episode rows and the summary.
+episode (its end, the criteria it failed, where it ended, its drawn values), then per scenario the
+pass count with a 95 % Wilson interval: one seed per scenario says little about a policy, twenty say
+whether it passes "nearly always". ``--json`` writes the per-episode rows and the summary.
 """
 
 from __future__ import annotations
