@@ -78,5 +78,4 @@ def swept_number(
         sweep = _sweep(t, name, valid)
         swept.append(SweptParam(prefix + name, sweep, valid))
         return sweep.nominal
-    minimum = 0.0 if valid.low is None else valid.low
-    return t.number(name, default, minimum=minimum, strict=valid.low_open)
+    return t.number(name, default, minimum=valid.low, strict=valid.low_open)
