@@ -13,6 +13,7 @@ import numpy as np
 from gymnasium import spaces
 
 from ..classes import Semantic
+from ..episode.draws import draw_events
 from ..geometry import bev_box_corners, bev_boxes, bev_boxes_overlap, center_to_sumo, pose_from_xyz_yaw, wrap_angle
 from ..scan import sensor_for
 from ..scenario import FRAME_PERIOD, Scenario
@@ -252,9 +253,13 @@ class DriveEnv(gym.Env):
             libsumo.vehicle.setSpeedMode(self.world.ego_id, 0)  # SUMO no longer brakes or yields for it
             libsumo.vehicle.setLaneChangeMode(self.world.ego_id, 0)
         self._readout = EgoReadout(self._ego.x, self._ego.y, ego.yaw, speed, 0.0, 0.0, 0.0, 0.0)
-        self._events = EventPlayer(self.scenario.events, self.world.route, self.scenario.vtypes)
+        # swept event parameters drawn from the episode's seed (a scenario whose draws are made already has none)
+        self._drawn = draw_events(self.scenario.events, episode_seed)
+        self._events = EventPlayer(self._drawn.events, self.world.route, self.scenario.vtypes)
         self._snap = snap
-        return self._observation(snap), self._info(snap, collision=False, off_road=False, goal=False)
+        info = self._info(snap, collision=False, off_road=False, goal=False)
+        info["event_params"] = dict(self._drawn.values)  # what this episode's swept parameters drew
+        return self._observation(snap), info
 
     def step(self, action):
         if self._snap is None or self.world is None:

@@ -61,6 +61,16 @@ def test_a_scripted_collision_terminates_with_the_flag():
         env.close()
 
 
+def test_a_swept_parameter_is_drawn_from_each_episode_seed():
+    env = DriveEnv("suite/stopped-vehicle")  # at_m = { uniform = [50, 80] }
+    try:
+        drawn = [env.reset(options={"episode_seed": s})[1]["event_params"] for s in (1, 2, 1)]
+    finally:
+        env.close()
+    assert drawn[0] == drawn[2] != drawn[1]
+    assert all(50.0 <= d["events[0].at_m"] <= 80.0 for d in drawn)
+
+
 def test_actions_outside_the_box_are_clipped_and_nan_is_refused():
     env = DriveEnv("suite/stopped-vehicle")
     try:
