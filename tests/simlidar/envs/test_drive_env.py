@@ -7,6 +7,7 @@ from gymnasium.utils.env_checker import check_env
 
 import simlidar.envs
 from simlidar.envs import DriveEnv, MetaAction, env_ids, make_vector_env
+from simlidar.scenario import load as load_scenario
 
 
 # A scenario's two ids (continuous and meta actions) in one xdist group: one worker checks both, and the
@@ -16,9 +17,10 @@ from simlidar.envs import DriveEnv, MetaAction, env_ids, make_vector_env
     [pytest.param(i, marks=pytest.mark.xdist_group(f"env:{s}")) for i, s in sorted(env_ids().items())],
 )
 def test_check_env_passes_for_every_registered_id(env_id):
-    # The checker resets 13 times; large-area's 20 s warm-up of 750 road users (26 s of SUMO steps in
-    # all) is not what it checks, so that scenario's ids run it after a 4 s one.
-    more = {"warmup_s": 4.0} if env_ids()[env_id] == "large-area" else {}
+    # The checker resets 13 times; a long warm-up (large-area's 20 s of 750 road users is 26 s of SUMO
+    # steps in all, arterial's and highway's are 30 s and 20 s) is not what it checks: a 4 s one here.
+    long_warmup = load_scenario(env_ids()[env_id], check_network=False).warmup > 10.0
+    more = {"warmup_s": 4.0} if long_warmup else {}
     env = gym.make(env_id, render_mode="rgb_array", oracle_objects=True, oracle_points=True, points=True, **more)
     try:
         check_env(env.unwrapped)
