@@ -8,9 +8,11 @@
   when the predictions equal the ground truth.
 - L2 (m) between true positives (at the class's lower IoU threshold) and their ground truth: the box
   centres at 0 s, the forecast waypoints at 1 s and 3 s where the ground truth is valid.
-- Beside it, the L2 of a constant-velocity forecast from each true positive's detected centre with the
-  matched actor's true current velocity: a learned forecast that does not beat it has not learned to
-  forecast.
+- Beside it, two constant-velocity forecasts from each true positive's detected centre: with the
+  matched actor's *true* current velocity (an oracle: no detector knows it), and with the velocity
+  *tracked* from the detector's own detections of the past sweeps (``FlatDetections.velocity``, from
+  ``mvfusenet.tracking``; a detection without one stays where it is): the fair baseline a learned
+  forecast must beat.
 
 ``evaluate`` takes per-frame records; ``evaluate_flat`` takes every frame's detections and ground truth
 concatenated (``FlatDetections``, ``FlatGroundTruth``) and does all frames at once: candidate pairs by
@@ -40,6 +42,7 @@ __all__ = [
     "FlatDetections",
     "FlatGroundTruth",
     "average_precision",
+    "constant_velocity_l2",
     "evaluate",
     "evaluate_flat",
     "match_flat",
@@ -94,13 +97,16 @@ def average_precision(scores: np.ndarray, true_positive: np.ndarray, num_gt: int
 @dataclass(frozen=True)
 class FlatDetections:
     """Every frame's detections concatenated: frame (P,) int64 position of the frame in the evaluation;
-    boxes (P, 5) [x, y, l, w, yaw]; classes (P,) uint8 Semantic; scores (P,) float64; waypoints (P, T, 2)."""
+    boxes (P, 5) [x, y, l, w, yaw]; classes (P,) uint8 Semantic; scores (P,) float64; waypoints (P, T, 2);
+    velocity (P, 2) float64 m/s the detector's own velocity estimate (``tracking.tracked_velocities``),
+    NaN where it has none, or None when none was estimated (the tracked baseline is then NaN)."""
 
     frame: np.ndarray
     boxes: np.ndarray
     classes: np.ndarray
     scores: np.ndarray
     waypoints: np.ndarray
+    velocity: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.frame)
@@ -163,7 +169,10 @@ class ClassMetrics:
     the true positives (NaN with none); l2_constant_velocity: the same for the constant-velocity forecast
     from each true positive's centre with its actor's true velocity; counts of ground truths,
     predictions, and true positives at the lower threshold; yaw_error_deg: the true positives' heading
-    error |yaw - true yaw| wrapped to [0, 180] degrees, its "median" and "p90" (NaN with none)."""
+    error |yaw - true yaw| wrapped to [0, 180] degrees, its "median" and "p90" (NaN with none);
+    l2_cv_tracked: the constant-velocity L2 with each true positive's tracked velocity (zero where it
+    has none; NaN everywhere when the detections carry no velocities); tracked_fraction: the share of
+    true positives that had a tracked velocity (NaN likewise)."""
 
     ap: dict[float, float]
     l2: dict[float, float]
@@ -172,6 +181,8 @@ class ClassMetrics:
     num_tp: int
     l2_constant_velocity: dict[float, float]
     yaw_error_deg: dict[str, float] = field(default_factory=lambda: {"median": math.nan, "p90": math.nan})
+    l2_cv_tracked: dict[float, float] = field(default_factory=lambda: {h: math.nan for h in L2_HORIZONS_S})
+    tracked_fraction: float = math.nan
 
 
 @dataclass(frozen=True)
@@ -280,29 +291,43 @@ def match_flat(
     return matched
 
 
+def constant_velocity_l2(centre: np.ndarray, velocity: np.ndarray, target: np.ndarray, t: float) -> np.ndarray:
+    """(N,) L2 (m) at ``t`` seconds of constant-velocity forecasts from centres (N, 2) m with velocities
+    (N, 2) m/s to targets (N, 2) m."""
+    c, v = np.asarray(centre, np.float64), np.asarray(velocity, np.float64)
+    return np.linalg.norm(c + v * t - np.asarray(target, np.float64), axis=1)
+
+
+def _mean(d: np.ndarray, ok: np.ndarray) -> float:
+    return float(d[ok].mean()) if ok.any() else float("nan")
+
+
 def _l2(
     dets: FlatDetections, di: np.ndarray, gt: FlatGroundTruth, gi: np.ndarray, horizons, dt: float
-) -> tuple[dict[float, float], dict[float, float]]:
-    """Mean L2 of matched pairs (di[k], gi[k]) at each horizon: the model's, and constant velocity's."""
-    l2, cv = {}, {}
+) -> tuple[dict[float, float], dict[float, float], dict[float, float]]:
+    """Mean L2 of matched pairs (di[k], gi[k]) at each horizon: the model's, constant velocity's with the
+    true velocity, and with the tracked one (NaN without ``dets.velocity``)."""
+    l2, cv, tracked = {}, {}, {}
     centre, gt_centre = dets.boxes[di, :2], gt.boxes[gi, :2]
     for h in horizons:
         step = round(h / dt)
-        if step == 0:
+        if step == 0:  # every forecast starts at the detected centre
             d = np.linalg.norm(centre - gt_centre, axis=1)
-            ok = np.ones(len(d), dtype=bool)
-            d_cv = d
-        else:
-            if step > gt.future.shape[1] or step > dets.waypoints.shape[1]:
-                raise ValueError(f"horizon {h} s is beyond the {gt.future.shape[1]} waypoints")
-            target = gt.future[gi, step - 1]
-            ok = gt.future_valid[gi, step - 1]
-            d = np.linalg.norm(dets.waypoints[di, step - 1] - target, axis=1)
-            d_cv = np.linalg.norm(centre + gt.velocity[gi] * (step * dt) - target, axis=1)
-        n = int(ok.sum())
-        l2[h] = float(d[ok].mean()) if n else float("nan")
-        cv[h] = float(d_cv[ok].mean()) if n else float("nan")
-    return l2, cv
+            l2[h] = cv[h] = _mean(d, np.ones(len(d), dtype=bool))
+            tracked[h] = l2[h] if dets.velocity is not None else float("nan")
+            continue
+        if step > gt.future.shape[1] or step > dets.waypoints.shape[1]:
+            raise ValueError(f"horizon {h} s is beyond the {gt.future.shape[1]} waypoints")
+        target = gt.future[gi, step - 1]
+        ok = gt.future_valid[gi, step - 1]
+        l2[h] = _mean(np.linalg.norm(dets.waypoints[di, step - 1] - target, axis=1), ok)
+        cv[h] = _mean(constant_velocity_l2(centre, gt.velocity[gi], target, step * dt), ok)
+        if dets.velocity is None:
+            tracked[h] = float("nan")
+        else:  # a detection without a track forecasts no motion
+            v = np.nan_to_num(dets.velocity[di], nan=0.0)
+            tracked[h] = _mean(constant_velocity_l2(centre, v, target, step * dt), ok)
+    return l2, cv, tracked
 
 
 def yaw_errors_deg(yaw: np.ndarray, true_yaw: np.ndarray) -> np.ndarray:
@@ -327,6 +352,8 @@ def evaluate_flat(
 ) -> Evaluation:
     """AP and L2 per class over ``num_frames`` frames of concatenated detections and ground truth."""
     thresholds = thresholds if thresholds is not None else AP_IOU_THRESHOLDS
+    if dets.velocity is not None and np.shape(dets.velocity) != (len(dets), 2):
+        raise ValueError(f"detections' velocity must have shape ({len(dets)}, 2), got {np.shape(dets.velocity)}")
     for name, frame in (("detections", dets.frame), ("ground truth", gt.frame)):
         if len(frame) and (frame.min() < 0 or frame.max() >= num_frames):
             raise ValueError(f"{name} name a frame outside the {num_frames} evaluated")
@@ -345,11 +372,15 @@ def evaluate_flat(
                 lower_match = matched
         tp = np.nonzero(lower_match >= 0)[0] if lower_match is not None else np.zeros(0, np.int64)
         di, gi = pm[tp], gm[lower_match[tp]] if lower_match is not None else np.zeros(0, np.int64)
-        l2, cv = _l2(dets, di, gt, gi, horizons, dt)
+        l2, cv, tracked = _l2(dets, di, gt, gi, horizons, dt)
         yaw = _yaw_summary(yaw_errors_deg(dets.boxes[di, 4], gt.boxes[gi, 4]))
+        share = float("nan")
+        if dets.velocity is not None and len(di):
+            share = float(np.isfinite(dets.velocity[di]).all(axis=1).mean())
         result[cls] = ClassMetrics(
-            ap=ap, l2=l2, num_gt=len(gm), num_pred=len(pm), num_tp=len(tp), l2_constant_velocity=cv, yaw_error_deg=yaw
-        )
+            ap=ap, l2=l2, num_gt=len(gm), num_pred=len(pm), num_tp=len(tp), l2_constant_velocity=cv,
+            yaw_error_deg=yaw, l2_cv_tracked=tracked, tracked_fraction=share,
+        )  # fmt: skip
     return Evaluation(classes=result, frames=num_frames)
 
 

@@ -49,10 +49,10 @@ def _eval(args: argparse.Namespace) -> int:
 
     from ..checkpoint import load_checkpoint, model_from, resolve_checkpoint
     from ..data import WindowDataset
-    from ..metrics import evaluate
     from .predictions import write_predictions
     from .results import evaluation_json, format_drops, format_table
     from .runner import check_compatible, check_same_sensor, predict, predictions_header
+    from .scoring import evaluate_detections
 
     json_out = _output(args.json, "--json")
     pred_out = _output(args.predictions, "--predictions")
@@ -83,7 +83,8 @@ def _eval(args: argparse.Namespace) -> int:
             result = predict(model, w, batch_size=args.batch_size, workers=args.workers, device=args.device,
                              progress=bar.update)  # fmt: skip
         results.append(result)
-        ev = evaluate(result.detections, result.ground_truth, dt=model.config.sweep_period_s)
+        ev = evaluate_detections(dataset, result.frames, result.detections, result.ground_truth,
+                                 dt=model.config.sweep_period_s)  # fmt: skip
         rows.append((_row_name(model.config, data, dataset, several=len(args.data) > 1), ev))
     print(format_table(rows))
     if len(rows) > 1:

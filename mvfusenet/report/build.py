@@ -1,7 +1,8 @@
 """``mvfusenet report RUN --data DIR --out DIR``: what a training run learned, in one markdown page.
 
 OUT/report.md            the run, its metrics in the paper's Table 2 layout (with the constant-velocity
-                         baseline beneath), the learning curves and the frames below
+                         baselines beside: true and tracked velocities), the learning curves and the
+                         frames below
 OUT/metrics.json         the metrics as ``mvfusenet eval --json`` writes them
 OUT/learning_curves.png  losses, learning rate, validation AP and L2 against the step (metrics.csv)
 OUT/frame-NNNNN.png      BEV pictures of evenly spaced frames of DIR: the model's real detections and
@@ -24,8 +25,7 @@ from ..data import WindowDataset
 from ..evaluation.predictions import read_predictions
 from ..evaluation.results import evaluation_json, markdown_table
 from ..evaluation.runner import ModelPredictions, check_compatible, evenly_spaced, predict
-from ..evaluation.scoring import dataset_ground_truth, manifest_sha256
-from ..metrics import evaluate
+from ..evaluation.scoring import dataset_ground_truth, evaluate_detections, manifest_sha256
 from ..training.metrics_log import read_metrics
 from .figures import plot_bev_frame, plot_learning_curves
 
@@ -88,8 +88,8 @@ def write_report(
         result = ModelPredictions(list(p.header.frames), p.frame_detections(), gts)
     else:
         result = predict(model.to(device), windows, workers=workers, device=device, progress=progress)
-    ev = evaluate(result.detections, result.ground_truth, dt=model.config.sweep_period_s)
     c = model.config
+    ev = evaluate_detections(dataset, result.frames, result.detections, result.ground_truth, c.sweep_period_s)
     label = f"{c.name}, temporal {c.variant.temporal}, backbone {c.variant.backbone}, {c.variant.strategy}"
     paths_metrics = out / "metrics.json"
     with atomic_write(paths_metrics) as f:
@@ -134,7 +134,9 @@ def write_report(
         "",
         "AP in percent (vehicles at BEV IoU 0.5 / 0.7, pedestrians and bicycles at 0.1 / 0.3); L2 in cm of the "
         "true positives at the lower threshold. *cv* (constant velocity) forecasts the same true positives from "
-        "their detected centres with their actors' true velocities: a learned forecast should beat it.",
+        "their detected centres: *cv true* with their actors' true velocities (an oracle no detector has), "
+        "*cv tracked* with velocities tracked from the model's own detections of the past sweeps (the fair "
+        "baseline: a learned forecast must beat it).",
         "",
         markdown_table([(c.name, ev)]),
         "",

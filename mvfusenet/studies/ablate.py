@@ -32,7 +32,7 @@ from ..config import Variant
 from ..data import WindowDataset
 from ..evaluation.results import evaluation_json
 from ..evaluation.runner import predict
-from ..metrics import evaluate
+from ..evaluation.scoring import evaluate_detections
 from ..model.variants import STUDIES, count_parameters
 from ..training.loop import train
 from .tables import study_markdown, study_plot
@@ -100,7 +100,8 @@ def run_study(study: str, base, out: str | Path, workers: int = 2) -> list[Study
         model = model_from(ckpt, ckpt_path).to(base.device)
         windows = WindowDataset(val, val.sensor.elevation, model.config)
         result = predict(model, windows, workers=workers, device=base.device)
-        ev = evaluate(result.detections, result.ground_truth, dt=model.config.sweep_period_s)
+        dt = model.config.sweep_period_s
+        ev = evaluate_detections(val, result.frames, result.detections, result.ground_truth, dt)
         steps = int(load_checkpoint(run / "last.pt").step)
         done.append(StudyRow(variant, label, count_parameters(model), steps, run, ev))
         _write(study, base, out, done)

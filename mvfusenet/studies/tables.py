@@ -16,7 +16,7 @@ __all__ = ["study_markdown", "study_plot"]
 
 def study_markdown(study: str, paper_table: str, base, rows: Sequence) -> str:
     """One table per class, one row per variant: parameters, steps, AP at both thresholds, L2 (cm) at
-    0/1/3 s and the constant-velocity L2 of the same true positives."""
+    0/1/3 s and the constant-velocity L2 of the same true positives (true and tracked velocities)."""
     if not rows:
         return ""
     budget = f"{base.steps} steps" if base.steps is not None else f"{base.minutes} minutes"

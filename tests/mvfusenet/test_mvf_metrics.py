@@ -154,6 +154,36 @@ def test_constant_velocity_baseline_and_mean_ap():
     assert evaluate([d], [g]).mean_ap() == pytest.approx(50.0)
 
 
+def test_tracked_constant_velocity_by_hand():
+    from dataclasses import replace
+
+    from mvfusenet.metrics import FlatDetections, FlatGroundTruth, constant_velocity_l2, evaluate_flat
+
+    # Two vehicles moving along x at 10 m/s (true future x0 + 10 t), detected 0.5 m off laterally. The
+    # first has a tracked velocity of (8, 1) m/s: at 1 s it is at (8, 1.5) against (10, 0), 2.5 m off; at
+    # 3 s (24, 3.5) against (30, 0), sqrt(36 + 12.25) = 6.946 m. The second (x0 = 40) has no track and stays:
+    # 10.012 m at 1 s, 30.004 m at 3 s. With the true velocity both are 0.5 m off at every horizon.
+    g = gt_frame([[0, 0, 4.5, 1.9, 0], [40, 0, 4.5, 1.9, 0]], [V, V])
+    future = g.boxes[:, None, :2] + np.arange(1, 31)[None, :, None] * np.array([1.0, 0.0])
+    g = GroundTruth(g.boxes, g.classes, future, g.future_valid, g.track_ids, velocity=np.array([[10.0, 0.0]] * 2))
+    d = as_detections(gt_frame([[0, 0.5, 4.5, 1.9, 0], [40, 0.5, 4.5, 1.9, 0]], [V, V]))
+    dets = FlatDetections.from_frames([d])
+    assert dets.velocity is None
+    plain = evaluate_flat(dets, FlatGroundTruth.from_frames([g]), 1).classes[Semantic.VEHICLE]
+    assert all(math.isnan(v) for v in plain.l2_cv_tracked.values()) and math.isnan(plain.tracked_fraction)
+    tracked = replace(dets, velocity=np.array([[8.0, 1.0], [np.nan, np.nan]]))
+    m = evaluate_flat(tracked, FlatGroundTruth.from_frames([g]), 1).classes[Semantic.VEHICLE]
+    one, three = (2.5 + math.hypot(10, 0.5)) / 2, (math.hypot(6, 3.5) + math.hypot(30, 0.5)) / 2
+    assert m.l2_cv_tracked == pytest.approx({0.0: 0.5, 1.0: one, 3.0: three})
+    assert m.l2_constant_velocity == pytest.approx({0.0: 0.5, 1.0: 0.5, 3.0: 0.5})  # unchanged by tracking
+    assert m.l2 == plain.l2 and m.tracked_fraction == 0.5
+    assert constant_velocity_l2(np.array([[0.0, 0.5]]), np.array([[8.0, 1.0]]), np.array([[10.0, 0.0]]), 1.0) == (
+        pytest.approx([2.5])
+    )
+    with pytest.raises(ValueError, match="velocity must have shape"):
+        evaluate_flat(replace(dets, velocity=np.zeros((3, 2))), FlatGroundTruth.from_frames([g]), 1)
+
+
 def test_heading_error_of_true_positives_by_hand():
     from mvfusenet.metrics import yaw_errors_deg
 

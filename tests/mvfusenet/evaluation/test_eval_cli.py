@@ -36,7 +36,7 @@ def test_eval_writes_the_documented_json_and_every_full_window(checkpoint, senso
     args = ["eval", "--data", str(sensor_dataset), "--checkpoint", str(checkpoint), "--workers", "0", "--quiet"]
     proc = mvf_cli(*args, "--json", str(out), "--predictions", str(pred))
     assert proc.returncode == 0, proc.stderr[-2000:]
-    assert "AP (%)" in proc.stdout and "constant velocity" in proc.stdout
+    assert "AP (%)" in proc.stdout and "cv (true velocity)" in proc.stdout and "cv (tracked)" in proc.stdout
     payload = json.loads(out.read_text())
     assert set(payload) == {"frames", "checkpoint", "config", "classes"}
     assert payload["frames"] == 30 - 2 * 4  # two sequences of 15 frames; each loses its first four
@@ -45,8 +45,12 @@ def test_eval_writes_the_documented_json_and_every_full_window(checkpoint, senso
     assert set(payload["classes"]["vehicle"]["ap"]) == {"0.5", "0.7"}
     assert set(payload["classes"]["bicycle"]["ap"]) == {"0.1", "0.3"}
     for c in payload["classes"].values():
-        assert set(c) == {"ap", "l2_cm", "yaw_error_deg", "gt", "detections"} and set(c["l2_cm"]) == {"0", "1", "3"}
+        assert set(c) == {"ap", "l2_cm", "yaw_error_deg", "gt", "detections", "l2_cv_true_velocity_cm",
+                          "l2_cv_tracked_cm", "tracked_fraction"}  # fmt: skip
+        assert set(c["l2_cm"]) == set(c["l2_cv_true_velocity_cm"]) == set(c["l2_cv_tracked_cm"]) == {"0", "1", "3"}
         assert set(c["yaw_error_deg"]) == {"median", "p90"}
+        # every forecast starts at the detected centre
+        assert c["l2_cv_tracked_cm"]["0"] == c["l2_cv_true_velocity_cm"]["0"] == c["l2_cm"]["0"]
     p = read_predictions(pred)
     assert len(p.header.frames) == payload["frames"] and p.header.checkpoint == str(checkpoint)
     # the file re-scores to the same numbers

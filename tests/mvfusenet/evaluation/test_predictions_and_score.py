@@ -21,7 +21,8 @@ from mvfusenet.evaluation.predictions import (
     write_predictions,
 )
 from mvfusenet.evaluation.results import evaluation_json
-from mvfusenet.evaluation.scoring import dataset_ground_truth, manifest_sha256, score_predictions
+from mvfusenet.evaluation.scoring import dataset_ground_truth, frame_motion, manifest_sha256, score_predictions
+from mvfusenet.tracking import link_consecutive
 
 ROI, MIN_POINTS = 60.0, 1
 
@@ -82,6 +83,33 @@ def test_ground_truth_scores_100_and_zero_l2(truth_file):
         assert all(v == 100.0 for v in c["ap"].values()), (name, c)
         assert all(v == 0.0 for v in c["l2_cm"].values()), (name, c)
         assert c["detections"] == c["gt"]
+        # every other frame is listed: no detection has its previous frame's, none is tracked
+        assert c["tracked_fraction"] == 0.0 and c["l2_cv_tracked_cm"]["0"] == 0.0
+
+
+def test_the_truth_of_consecutive_frames_links_by_track_id_and_scores_its_baseline(sensor_dataset, tmp_path):
+    # The ground truth of every frame as detections: the association through the ego's poses links each
+    # actor to itself in the frame before (its track id), and the tracked baseline is scored.
+    ds = simlidar.dataset.open(sensor_dataset)
+    frames = list(range(len(ds)))
+    gts = dataset_ground_truth(ds, frames, ROI, MIN_POINTS)
+    frame = np.concatenate([np.full(len(g), k) for k, g in enumerate(gts)])
+    classes = np.concatenate([g.classes for g in gts])
+    centres = np.concatenate([np.column_stack([g.boxes[:, :2], g.z]) for g in gts])
+    ids = np.concatenate([g.track_ids for g in gts])
+    motion = frame_motion(ds, frames)
+    link = link_consecutive(frame, classes, centres, motion)
+    previous_of = {(int(f), int(t)): k for k, (f, t) in enumerate(zip(frame, ids, strict=True))}
+    want = np.array([previous_of.get((int(f) - 1, int(t)), -1) for f, t in zip(frame, ids, strict=True)])
+    want[np.isin(frame, [0, len(ds) // 2])] = -1  # two sequences: their first frames have no previous frame
+    np.testing.assert_array_equal(link, want)
+    assert (link >= 0).mean() > 0.8
+    path = tmp_path / "all.parquet"
+    write_predictions(path, _header(ds, frames), _truth_as_predictions(ds, frames))
+    payload = evaluation_json(score_predictions(ds, read_predictions(path)))
+    for name, c in payload["classes"].items():
+        assert 0.8 < c["tracked_fraction"] <= 1.0, name
+        assert c["l2_cv_tracked_cm"]["0"] == 0.0 and c["l2_cv_tracked_cm"]["1"] > 0.0, name
 
 
 def test_score_cli_prints_table_and_writes_json(truth_file, tmp_path, mvf_cli):
@@ -89,7 +117,7 @@ def test_score_cli_prints_table_and_writes_json(truth_file, tmp_path, mvf_cli):
     out = tmp_path / "m.json"
     proc = mvf_cli("score", "--data", ds.path, "--predictions", path, "--json", out)
     assert proc.returncode == 0, proc.stderr
-    assert "vehicle" in proc.stdout and "100.0" in proc.stdout and "constant velocity" in proc.stdout
+    assert "vehicle" in proc.stdout and "100.0" in proc.stdout and "cv (tracked)" in proc.stdout
     payload = json.loads(out.read_text())
     assert payload["classes"]["vehicle"]["ap"] == {"0.5": 100.0, "0.7": 100.0}
     assert payload["classes"]["pedestrian"]["l2_cm"] == {"0": 0.0, "1": 0.0, "3": 0.0}
