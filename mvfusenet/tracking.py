@@ -208,4 +208,3 @@ def tracked_velocities(
         v = (dtau[..., None] * (xy - xy_mean[:, None])).sum(axis=1) / denom[:, None]
     v[n < 2] = np.nan
     return v
-

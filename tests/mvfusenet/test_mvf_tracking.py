@@ -117,8 +117,9 @@ def reference_links(frame, classes, centres, m: FrameMotion) -> np.ndarray:
 def test_association_matches_the_plain_loop_on_crowded_frames(seed):
     rng = np.random.default_rng(seed)
     f = 6
-    m = motion([pose_from_xyz_yaw(*rng.normal(size=2) * 3, 0.0, rng.uniform(-3, 3)) for _ in range(f)],
-               np.cumsum(rng.uniform(0.08, 0.12, f)), index=[0, 1, 2, 4, 5, 6], sequence=[0, 0, 0, 0, 1, 1])  # fmt: skip
+    poses = [pose_from_xyz_yaw(*rng.normal(size=2) * 3, 0.0, rng.uniform(-3, 3)) for _ in range(f)]
+    stamps = np.cumsum(rng.uniform(0.08, 0.12, f))
+    m = motion(poses, stamps, index=[0, 1, 2, 4, 5, 6], sequence=[0, 0, 0, 0, 1, 1])
     # 30 actors moving in an 8 m square, each seen in a frame with probability 0.8 with 0.2 m noise (in
     # any order), plus 20 clutter detections: crowded, so gates overlap and the order of taking matters
     actors = 30

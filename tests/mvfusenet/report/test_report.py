@@ -23,7 +23,8 @@ def test_report_from_the_model_and_from_predictions(run, ideal_dataset, tmp_path
     proc = mvf_cli("report", str(run), "--data", str(ideal_dataset), "--out", str(a), "--frames", "2", "--quiet")
     assert proc.returncode == 0, proc.stderr[-2000:]
     text = (a / "report.md").read_text()
-    assert "learning_curves.png" in text and "**vehicle**" in text and "cv true L2 3 s" in text and "cv tracked L2 3 s" in text
+    assert "learning_curves.png" in text and "**vehicle**" in text
+    assert "cv true L2 3 s" in text and "cv tracked L2 3 s" in text
     frames = sorted(a.glob("frame-*.png"))
     assert len(frames) == 2 and all(f.name in text for f in frames)
     assert (a / "learning_curves.png").stat().st_size > 10_000
