@@ -29,7 +29,10 @@ def test_strategy_study_on_the_tiny_config(sensor_dataset, ideal_dataset, tmp_pa
     params = [v["params"] for v in payload["variants"]]
     assert abs(params[0] - params[1]) / max(params) < 0.05  # matched parameter counts
     assert set(payload["variants"][0]["metrics"]) == {"frames", "checkpoint", "config", "classes"}
-    assert (out / "strategy.png").stat().st_size > 0 and "| One Shot |" in (out / "strategy.md").read_text()
+    table = (out / "strategy.md").read_text()
+    assert (out / "strategy.png").stat().st_size > 0 and "| One Shot |" in table
+    assert "cv true L2 1 s" in table and "cv tracked L2 3 s" in table  # both constant-velocity baselines
+    assert "l2_cv_tracked_cm" in payload["variants"][0]["metrics"]["classes"]["vehicle"]
     # a rerun finds both variants finished and only re-evaluates them
     first = (out / "temporal-both_backbone-both_one-shot" / "last.pt").stat().st_mtime_ns
     proc = mvf_cli(*cmd)
