@@ -11,6 +11,7 @@ A mixture file has a ``[mixture]`` table instead of ``[network]``, ``[traffic]``
     families = { urban-grid = 0.3, random-town = 0.3, radial = 0.2, arterial = 0.2 }
     traffic_scale = [0.6, 1.4]   # uniform factor on every class's demand
     speed_scale = [0.8, 1.2]     # uniform factor on a generated network's speed limit
+    lane_width = [3.0, 3.6]      # m, uniform, a generated network's lanes (optional)
 
     [sensor]
     preset = "hdl32e"
@@ -28,7 +29,7 @@ from typing import Any
 
 from .catalogue import scenario_file
 from .network import check_scenario_network
-from .parsers import SensorCheck, scenario_from_mapping
+from .parsers import LANE_WIDTHS_M, SensorCheck, scenario_from_mapping
 from .parsers import _sensor as sensor_choice  # the [sensor] and [weather] tables read as in any scenario
 from .parsers import _weather as weather_choice
 from .records import Mixture, MixtureFamily, Scenario, ScenarioError
@@ -78,7 +79,9 @@ def mixture_from_mapping(
         weight = spec.number(family, minimum=0.0, strict=True)
         families.append((_family(family, base, where, known_sensors, check_network), weight))
     total = sum(w for _, w in families)
-    scales = {key: _scale_range(mix, key) for key in ("traffic_scale", "speed_scale")}
+    scales = {key: _range(mix, key, _SCALE_LIMITS, [1.0, 1.0]) for key in ("traffic_scale", "speed_scale")}
+    if mix.has("lane_width"):
+        scales["lane_width"] = _range(mix, "lane_width", LANE_WIDTHS_M, None)
     mix.finish()
     top.finish()
     mixture = Mixture(
@@ -111,9 +114,9 @@ def _family(name: str, base: Path, where: str, known_sensors: SensorCheck | None
     return family
 
 
-def _scale_range(t: Table, key: str) -> tuple[float, float]:
-    value = t.raw(key, [1.0, 1.0])
-    lo_limit, hi_limit = _SCALE_LIMITS
+def _range(t: Table, key: str, limits: tuple[float, float], default) -> tuple[float, float]:
+    value = t.raw(key, default)
+    lo_limit, hi_limit = limits
     expected = f"[low, high] with {lo_limit:g} <= low <= high <= {hi_limit:g}"
     if not (isinstance(value, list) and len(value) == 2):
         raise t.fail(key, expected, value)

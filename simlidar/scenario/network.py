@@ -56,6 +56,8 @@ def netgenerate_args(net: GeneratedNetwork, seed: int, output: str) -> list[str]
         if layout.grid:
             args.append("--rand.grid")
     args += [f"--default.lanenumber={net.lanes}", f"--default.speed={net.speed:g}"]
+    if net.lane_width is not None:
+        args.append(f"--default.lanewidth={net.lane_width:g}")
     if net.junctions is not None:
         args.append(f"--default.junctions.type={net.junctions}")
     if net.traffic_lights != "none":

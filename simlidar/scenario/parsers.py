@@ -122,11 +122,24 @@ def _network(top: Table, base: Path) -> Network:
         bike_lanes=t.boolean("bike_lanes", False),
         junctions=t.string("junctions", choices=_JUNCTION_TYPES) if t.has("junctions") else None,
         traffic_lights=t.string("traffic_lights", "none", choices=("none", "static", "actuated")),
+        lane_width=_lane_width(t) if t.has("lane_width") else None,
     )
     t.finish(
-        {"generator", kind, "lanes", "speed", "sidewalks", "crossings", "bike_lanes", "junctions", "traffic_lights"}
-    )
+        {"generator", kind, "lanes", "speed", "sidewalks", "crossings", "bike_lanes", "junctions", "traffic_lights",
+         "lane_width"}
+    )  # fmt: skip
     return net
+
+
+LANE_WIDTHS_M = (2.5, 5.0)  # narrow urban lanes to wide motorway ones; outside is a typo
+
+
+def _lane_width(t: Table) -> float:
+    lo, hi = LANE_WIDTHS_M
+    width = t.number("lane_width", minimum=lo)
+    if width > hi:
+        raise t.fail("lane_width", f"a width in [{lo:g}, {hi:g}] m", width)
+    return width
 
 
 def _demand(t: Table, cls: str, base: Path) -> Demand:

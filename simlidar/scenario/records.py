@@ -161,6 +161,7 @@ class GeneratedNetwork:
     # Signals at every junction where three or more roads meet: "none", or SUMO's fixed-cycle
     # ("static") or vehicle-actuated ("actuated") programs.
     traffic_lights: Literal["none", "static", "actuated"] = "none"
+    lane_width: float | None = None  # m, netgenerate's --default.lanewidth; None keeps SUMO's 3.2
 
 
 @dataclass(frozen=True)
@@ -348,15 +349,20 @@ class MixtureFamily:
 @dataclass(frozen=True)
 class MixtureDraw:
     """What one seed of a mixture drew: the family (its scenario's name), the factor on its traffic
-    (every class's density, per-hour rate and initial count), and the factor on the speed limit of
-    a generated network (None where the family's network is a file, whose speeds are its own)."""
+    (every class's density, per-hour rate and initial count), the factor on the speed limit and the
+    lane width (m) of a generated network (None where the family's network is a file, whose speeds
+    and widths are its own, and the width where the mixture draws none)."""
 
     family: str
     traffic_scale: float
     speed_scale: float | None
+    lane_width: float | None = None
 
     def as_dict(self) -> dict:
-        return {"family": self.family, "traffic_scale": self.traffic_scale, "speed_scale": self.speed_scale}
+        out = {"family": self.family, "traffic_scale": self.traffic_scale, "speed_scale": self.speed_scale}
+        if self.lane_width is not None:
+            out["lane_width"] = self.lane_width
+        return out
 
 
 @dataclass(frozen=True)
@@ -379,19 +385,24 @@ class Mixture:
     families: tuple[MixtureFamily, ...]
     traffic_scale: tuple[float, float] = (1.0, 1.0)
     speed_scale: tuple[float, float] = (1.0, 1.0)
+    lane_width: tuple[float, float] | None = None  # m, uniform; None: the families' own widths
     source: Path | None = None
 
     def draw(self, seed: int) -> Scenario:
-        """The scenario of ``seed``: family, traffic and speed factors from one generator of ``seed``
-        (in that order), so the same seed always draws the same, whatever else is drawn."""
+        """The scenario of ``seed``: family, traffic and speed factors and lane width from one
+        generator of ``seed`` (in that order), so the same seed always draws the same."""
         rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed, spawn_key=(MIXTURE_STREAM,))))
         weights = np.array([f.weight for f in self.families])
         family = self.families[int(rng.choice(len(weights), p=weights / weights.sum()))].scenario
         traffic_scale = round(float(rng.uniform(*self.traffic_scale)), 4)
         speed_scale = round(float(rng.uniform(*self.speed_scale)), 4)
+        width = None if self.lane_width is None else round(float(rng.uniform(*self.lane_width)), 2)
         network = family.network
-        if isinstance(network, GeneratedNetwork):
-            network = replace(network, speed=round(network.speed * speed_scale, 3))
+        generated = isinstance(network, GeneratedNetwork)
+        if generated:
+            network = replace(
+                network, speed=round(network.speed * speed_scale, 3), lane_width=width or network.lane_width
+            )
 
         def scaled(d: Demand) -> Demand:
             return replace(
@@ -401,7 +412,7 @@ class Mixture:
 
         t = family.traffic
         drawn = MixtureDraw(
-            family.name, traffic_scale, speed_scale if isinstance(family.network, GeneratedNetwork) else None
+            family.name, traffic_scale, speed_scale if generated else None, width if generated else None
         )
         return replace(
             family,

@@ -55,10 +55,12 @@ def test_a_draw_is_its_family_scaled(mixture):
             assert got.initial == round(base.initial * d.traffic_scale)
         if isinstance(fam.network, GeneratedNetwork):
             assert 0.8 <= d.speed_scale <= 1.2
+            assert 2.9 <= d.lane_width <= 3.7 and s.network.lane_width == d.lane_width
             assert s.network.speed == pytest.approx(fam.network.speed * d.speed_scale, abs=1e-3)
             assert s.network.layout == fam.network.layout
         else:
-            assert isinstance(s.network, NetworkFile) and s.network == fam.network and d.speed_scale is None
+            assert isinstance(s.network, NetworkFile) and s.network == fam.network
+            assert d.speed_scale is None and d.lane_width is None
         # the mixture's sensor, ROI and duration; the family's world, ego and warm-up
         assert (s.sensor, s.roi, s.duration, s.seed) == (mixture.sensor, 100.0, 60.0, seed)
         assert (s.ego, s.warmup, s.fleet) == (fam.ego, fam.warmup, fam.fleet)
@@ -85,6 +87,11 @@ def _write(tmp_path: Path, body: str) -> Path:
         ('[mixture]\nfamilies = { "mixture" = 1 }\n', "a family cannot itself be a mixture"),
         ('[mixture]\nfamilies = { urban-grid = 1 }\n[network]\ngenerator = "grid"\n', "unknown key 'network'"),
         ("[mixture]\n", "missing required key 'mixture.families'"),
+        (
+            "[mixture]\nfamilies = { urban-grid = 1 }\nlane_width = [3.6, 3.0]\n",
+            "mixture.lane_width: expected [low, high]",
+        ),
+        ("[mixture]\nfamilies = { urban-grid = 1 }\nlane_width = [2.0, 3.0]\n", "2.5 <= low <= high <= 5"),
     ],
 )
 def test_bad_mixtures_are_refused_with_the_key(tmp_path, body, culprit):
@@ -137,3 +144,22 @@ def test_a_family_alone_is_unchanged_by_the_mixture(mixture):
     """The families are the shipped scenarios themselves: reading one alone gives the same record."""
     family = next(f.scenario for f in mixture.mixture.families if f.scenario.name == "urban-grid")
     assert family == replace(scenarios.load("urban-grid", check_network=False))
+
+
+def test_a_lane_width_reaches_the_network(tmp_path):
+    """lane_width in [network] is netgenerate's --default.lanewidth: every vehicle lane that wide."""
+    from simlidar.scenario import generate_network
+    from simlidar.world.network import LaneKind, read_network
+
+    base = scenarios.load(TINY, check_network=False)
+    net = replace(base.network, lane_width=3.65)
+    lanes = read_network(generate_network(net, 1, tmp_path / "n.net.xml")).of_kind(LaneKind.VEHICLE, internal=False)
+    assert lanes and all(ln.width == 3.65 for ln in lanes)
+
+
+@pytest.mark.parametrize("width", [2.0, 6.0])
+def test_a_lane_width_out_of_range_is_refused(tmp_path, width):
+    path = tmp_path / "w.toml"
+    path.write_text(TINY.read_text().replace("[network]\n", f"[network]\nlane_width = {width}\n"))
+    with pytest.raises(ScenarioError, match=r"network\.lane_width: expected a (number >= 2\.5|width in \[2\.5, 5\] m)"):
+        scenarios.load(path, check_network=False)
