@@ -51,7 +51,7 @@ def _episodes(name: str, scenario, episodes: int | None) -> int:
 
 
 def _cmd_closed_loop(args: argparse.Namespace) -> None:
-    from ..policies import make_policy
+    from ..policies import POLICIES, make_policy
     from ..scenario import load
     from .report import write_report
     from .runner import run_scenario
@@ -75,7 +75,14 @@ def _cmd_closed_loop(args: argparse.Namespace) -> None:
     for policy in policies:
         results = {}
         for name, sc in scenarios.items():
-            results[name] = run_scenario(sc, policy, episodes[name], args.seed)
+            if args.ray is None:
+                results[name] = run_scenario(sc, policy, episodes[name], args.seed)
+            else:
+                from .on_ray import PolicySpec, run_scenario_on_ray  # Ray is an extra, imported when asked for
+
+                model = None if policy.name in POLICIES else args.checkpoint  # the built-in policies take none
+                spec = PolicySpec(policy.name, model, args.device)
+                results[name] = run_scenario_on_ray(sc, spec, episodes[name], args.seed, address=args.ray or None)
             for r in results[name]:
                 verdict = "pass" if r.passed else "FAIL " + ", ".join(k for k, v in r.verdicts.items() if not v.passed)
                 drawn = "  " + ", ".join(f"{k} = {v:.3g}" for k, v in r.params.items()) if r.params else ""
@@ -121,6 +128,15 @@ def add_commands(sub) -> None:
     cl.add_argument("--seed", type=int, default=0, help="seed of the first episode; the next ones count up (default 0)")
     cl.add_argument("--out", required=True, help="report directory")
     cl.add_argument("--compare", action="store_true", help="planner on ground truth and on the model, side by side")
+    cl.add_argument(
+        "--ray",
+        nargs="?",
+        const="",
+        default=None,
+        metavar="ADDRESS",
+        help="run the episodes as Ray tasks: on a local Ray, or the cluster at ADDRESS (HOST:PORT, ray://HOST:PORT, "
+        "auto); the same report as a local run (docs/distributed.md)",
+    )
     cl.set_defaults(run=_cmd_closed_loop)
 
     sc = sub.add_parser("scenarios", help="the shipped and suite scenarios with their Gymnasium env ids")
