@@ -29,11 +29,11 @@ import numpy as np
 
 from ..mesh import LabelledMesh
 from ..scan import Scanner, first_frame_step, sensor_for
-from ..scenario import FRAME_PERIOD, Network, NetworkFile, Scenario, ScenarioError, generate_network
+from ..scenario import FRAME_PERIOD, Network, NetworkFile, Scenario, ScenarioError, WorldStyle, generate_network
 from ..sweep import Sweep
 from ..traffic import SumoInputs, TrafficSim, TrafficState, build_inputs
 from ..traffic.signals import RouteLink, route_links
-from ..world import MapLayers, load_map_layers, load_static_world
+from ..world import MapLayers, WorldParams, load_map_layers, load_static_world
 from .route import RoutePath
 from .route_lanes import RouteLanes
 
@@ -73,7 +73,9 @@ def _parts_dir() -> Path:
 
 
 @functools.lru_cache(maxsize=8)
-def _static_parts(network: Network, seed: int, cache_dir: str | Path | None) -> tuple[Path, LabelledMesh, MapLayers]:
+def _static_parts(
+    network: Network, seed: int, style: WorldStyle, cache_dir: str | Path | None
+) -> tuple[Path, LabelledMesh, MapLayers]:
     """(network file, static world mesh, map layers) of a scenario's network, made once per process:
     every env of the same scenario (its continuous and meta-action ids, a test's many envs) shares them."""
     if isinstance(network, NetworkFile):
@@ -81,7 +83,7 @@ def _static_parts(network: Network, seed: int, cache_dir: str | Path | None) -> 
     else:
         path = _parts_dir() / f"network-{next(_names)}.net.xml"
         generate_network(network, seed, path)
-    world = load_static_world(path, seed=seed, cache_dir=cache_dir)
+    world = load_static_world(path, seed=seed, params=WorldParams.styled(**style.as_dict()), cache_dir=cache_dir)
     return path, world.mesh, load_map_layers(path, cache_dir=cache_dir)
 
 
@@ -106,7 +108,7 @@ class ClosedLoopWorld:
         self.scenario = scenario
         self.ideal = ideal
         self.replay = replay
-        self.network, mesh, self.map = _static_parts(scenario.network, scenario.seed, cache_dir)
+        self.network, mesh, self.map = _static_parts(scenario.network, scenario.seed, scenario.world, cache_dir)
         self.spec = sensor_for(scenario)
         self.scanner = Scanner(self.spec, mesh, scenario, ideal=ideal, threads=threads, cache_dir=cache_dir)
         self.sim: TrafficSim | None = None

@@ -25,7 +25,7 @@ from ..scan import Scanner
 from ..scenario import FRAME_PERIOD, FUTURE_HORIZON, Scenario
 from ..sensor import spec_to_dict
 from ..traffic import SumoInputs, TrafficSim, build_inputs, events_to_json
-from ..world import load_static_world, map_layers_file
+from ..world import WorldParams, load_static_world, map_layers_file
 from .output import SEQUENCE_DONE, write_json
 from .plan import GenerationPlan
 
@@ -65,7 +65,8 @@ def run_sequence(
     scenario = replace(plan.scenario.with_seed(seq.seed), duration=seq.frames * FRAME_PERIOD)
     sumo_dir = directory / "sumo"
     inputs = SumoInputs.read(sumo_dir) if (sumo_dir / "inputs.json").is_file() else build_inputs(scenario, sumo_dir)
-    world = load_static_world(inputs.network, seed=seq.seed, cache_dir=cache_dir)
+    params = WorldParams.styled(**scenario.world.as_dict())
+    world = load_static_world(inputs.network, seed=seq.seed, params=params, cache_dir=cache_dir)
     map_path = directory / "map.npz"
     if not map_path.is_file():
         with atomic_write(map_path) as f, map_layers_file(inputs.network, cache_dir=cache_dir).open("rb") as entry:

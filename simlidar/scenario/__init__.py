@@ -63,6 +63,7 @@ from .records import (
     SumoOptions,
     Traffic,
     VType,
+    WorldStyle,
 )
 from .table import read_toml
 
@@ -102,6 +103,7 @@ __all__ = [
     "Traffic",
     "Trigger",
     "VType",
+    "WorldStyle",
     "check_scenario_network",
     "fleet_members",
     "generate_network",

@@ -12,6 +12,7 @@ A mixture file has a ``[mixture]`` table instead of ``[network]``, ``[traffic]``
     traffic_scale = [0.6, 1.4]   # uniform factor on every class's demand
     speed_scale = [0.8, 1.2]     # uniform factor on a generated network's speed limit
     lane_width = [3.0, 3.6]      # m, uniform, a generated network's lanes (optional)
+    world = { interior_fill = [0.3, 0.95], tree_probability = [0.3, 1.0] }   # the world's style (optional)
 
     [sensor]
     preset = "hdl32e"
@@ -39,6 +40,9 @@ __all__ = ["is_mixture", "mixture_from_mapping"]
 
 _TOP_KEYS = {"name", "description", "seed", "duration", "roi", "mixture", "sensor", "weather"}
 _SCALE_LIMITS = (0.1, 10.0)  # a factor outside this is a typo, not a variation
+# The world's style a mixture may draw ([mixture.world]: a uniform range each), in WorldStyle's field order.
+_WORLD_LIMITS = {"interior_fill": (0.0, 1.0), "tall_fraction": (0.0, 1.0), "tree_probability": (0.0, 1.0),
+                 "light_spacing": (5.0, 200.0)}  # fmt: skip
 
 
 def is_mixture(data: Mapping[str, Any]) -> bool:
@@ -82,6 +86,9 @@ def mixture_from_mapping(
     scales = {key: _range(mix, key, _SCALE_LIMITS, [1.0, 1.0]) for key in ("traffic_scale", "speed_scale")}
     if mix.has("lane_width"):
         scales["lane_width"] = _range(mix, "lane_width", LANE_WIDTHS_M, None)
+    world = mix.table("world")
+    spans = [(key, _range(world, key, limits, None)) for key, limits in _WORLD_LIMITS.items() if world.has(key)]
+    world.finish(set(_WORLD_LIMITS))
     mix.finish()
     top.finish()
     mixture = Mixture(
@@ -93,6 +100,7 @@ def mixture_from_mapping(
         sensor=sensor,
         weather=weather,
         families=tuple(MixtureFamily(s, w / total) for s, w in families),
+        world=tuple(spans),
         source=source,
         **scales,
     )

@@ -47,6 +47,7 @@ from .records import (
     SumoOptions,
     Traffic,
     VType,
+    WorldStyle,
 )
 from .sweeps import swept_number
 from .table import Table, existing_file
@@ -274,6 +275,28 @@ def _weather(top: Table) -> Weather:
     return weather
 
 
+def world_style(top: Table) -> WorldStyle:
+    """The ``[world]`` table (every key optional; the builder's defaults)."""
+    t, d = top.table("world"), WorldStyle()
+    fractions = {
+        k: t.number(k, getattr(d, k), minimum=0.0) for k in ("interior_fill", "tall_fraction", "tree_probability")
+    }
+    for key, value in fractions.items():
+        if value > 1.0:
+            raise t.fail(key, "a fraction in [0, 1]", value)
+    storeys = t.raw("storeys", list(d.storeys))
+    ok = isinstance(storeys, list) and len(storeys) == 2 and all(type(v) is int for v in storeys)
+    if not (ok and 1 <= storeys[0] <= storeys[1] <= 40):
+        raise t.fail("storeys", "[low, high] whole storeys with 1 <= low <= high <= 40", storeys)
+    style = WorldStyle(
+        **fractions,
+        storeys=(storeys[0], storeys[1]),
+        light_spacing=t.number("light_spacing", d.light_spacing, minimum=5.0),
+    )
+    t.finish(set(d.as_dict()))
+    return style
+
+
 def _criteria(top: Table) -> Criteria:
     t = top.table("criteria")
     t.finish(CRITERIA_KEYS)  # unknown keys first: a misspelt criterion is never silently unchecked
@@ -414,6 +437,7 @@ _TOP_KEYS = {
     "criteria",
     "events",
     "weather",
+    "world",
 }
 
 
@@ -460,5 +484,6 @@ def scenario_from_mapping(
         criteria=_criteria(top),
         events=_events(top, duration),
         weather=_weather(top),
+        world=world_style(top),
         source=source,
     )

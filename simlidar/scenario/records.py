@@ -44,6 +44,7 @@ __all__ = [
     "SumoOptions",
     "Traffic",
     "VType",
+    "WorldStyle",
 ]
 
 # Sweeps (and therefore traffic states) come every 0.1 s: the 10 Hz of the paper's LiDARs.
@@ -254,6 +255,28 @@ class SumoOptions:
 
 
 @dataclass(frozen=True)
+class WorldStyle:
+    """How built-up and how green the static world is: the world builder's parameters of the same
+    names (simlidar.world.BuildingParams and FurnitureParams; these defaults are theirs).
+
+    interior_fill:    chance that a free plot inside a block gets a building.
+    tall_fraction:    share of buildings that are towers (10-20 storeys).
+    storeys:          (low, high) storeys of the other buildings.
+    tree_probability: share of sidewalks lined with trees.
+    light_spacing:    metres between street lights along a sidewalk.
+    """
+
+    interior_fill: float = 0.7
+    tall_fraction: float = 0.1
+    storeys: tuple[int, int] = (2, 8)
+    tree_probability: float = 0.8
+    light_spacing: float = 30.0
+
+    def as_dict(self) -> dict:
+        return {f: getattr(self, f) for f in self.__dataclass_fields__}
+
+
+@dataclass(frozen=True)
 class Scenario:
     """A validated scenario. Times in s, lengths in m.
 
@@ -267,6 +290,7 @@ class Scenario:
     criteria:    pass/fail checks of a closed-loop episode (none set by default).
     events:      scripted events of a closed-loop episode, in the file's order (none by default).
     weather:     fog, rain or snow on the LiDAR (simlidar.sensor.weather; clear by default).
+    world:       how built-up and green the static world is (the builder's defaults by default).
     source:      the file it was read from (None for a scenario built in code).
     mixture:     for a mixture's draw, the mixture (:meth:`with_seed` then draws again); else None.
     drawn:       for a mixture's draw, what was drawn (family and scales); else None.
@@ -288,6 +312,7 @@ class Scenario:
     criteria: Criteria = field(default_factory=Criteria)
     events: tuple[ScriptedEvent, ...] = ()
     weather: Weather = field(default_factory=Weather)
+    world: WorldStyle = WorldStyle()
     description: str = ""
     source: Path | None = None
     mixture: Mixture | None = None
@@ -357,11 +382,14 @@ class MixtureDraw:
     traffic_scale: float
     speed_scale: float | None
     lane_width: float | None = None
+    world: tuple[tuple[str, float], ...] = ()  # (WorldStyle field, value) for each style drawn
 
     def as_dict(self) -> dict:
         out = {"family": self.family, "traffic_scale": self.traffic_scale, "speed_scale": self.speed_scale}
         if self.lane_width is not None:
             out["lane_width"] = self.lane_width
+        if self.world:
+            out["world"] = dict(self.world)
         return out
 
 
@@ -386,17 +414,19 @@ class Mixture:
     traffic_scale: tuple[float, float] = (1.0, 1.0)
     speed_scale: tuple[float, float] = (1.0, 1.0)
     lane_width: tuple[float, float] | None = None  # m, uniform; None: the families' own widths
+    world: tuple[tuple[str, tuple[float, float]], ...] = ()  # (WorldStyle field, uniform range), field order
     source: Path | None = None
 
     def draw(self, seed: int) -> Scenario:
-        """The scenario of ``seed``: family, traffic and speed factors and lane width from one
-        generator of ``seed`` (in that order), so the same seed always draws the same."""
+        """The scenario of ``seed``: family, traffic and speed factors, lane width and the world's
+        style from one generator of ``seed`` (in that order), so the same seed always draws the same."""
         rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed, spawn_key=(MIXTURE_STREAM,))))
         weights = np.array([f.weight for f in self.families])
         family = self.families[int(rng.choice(len(weights), p=weights / weights.sum()))].scenario
         traffic_scale = round(float(rng.uniform(*self.traffic_scale)), 4)
         speed_scale = round(float(rng.uniform(*self.speed_scale)), 4)
         width = None if self.lane_width is None else round(float(rng.uniform(*self.lane_width)), 2)
+        style = tuple((key, round(float(rng.uniform(*span)), 3)) for key, span in self.world)
         network = family.network
         generated = isinstance(network, GeneratedNetwork)
         if generated:
@@ -412,7 +442,7 @@ class Mixture:
 
         t = family.traffic
         drawn = MixtureDraw(
-            family.name, traffic_scale, speed_scale if generated else None, width if generated else None
+            family.name, traffic_scale, speed_scale if generated else None, width if generated else None, style
         )
         return replace(
             family,
@@ -425,6 +455,7 @@ class Mixture:
             weather=self.weather,
             network=network,
             traffic=Traffic(scaled(t.vehicles), scaled(t.bicycles), scaled(t.pedestrians)),
+            world=replace(family.world, **dict(style)),
             source=self.source,
             mixture=self,
             drawn=drawn,

@@ -8,7 +8,7 @@ stores it otherwise. Map layers have the same pair (``build``/``load_map_layers`
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import ClassVar
 
@@ -73,6 +73,23 @@ class WorldParams:
 
     def to_dict(self) -> dict:
         return asdict(self)
+
+    @classmethod
+    def styled(
+        cls,
+        interior_fill: float,
+        tall_fraction: float,
+        storeys: tuple[int, int],
+        tree_probability: float,
+        light_spacing: float,
+    ) -> WorldParams:
+        """The default world with a scenario's style (simlidar.scenario.WorldStyle: the same names); the
+        style's defaults give exactly ``WorldParams()``, so the same world and cache entry as before."""
+        return cls(
+            buildings=replace(BuildingParams(), interior_fill=interior_fill, tall_fraction=tall_fraction,
+                              storeys=tuple(storeys)),
+            furniture=replace(FurnitureParams(), tree_probability=tree_probability, light_spacing=light_spacing),
+        )  # fmt: skip
 
     @classmethod
     def from_dict(cls, d: dict) -> WorldParams:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from collections import Counter
 from dataclasses import replace
 from pathlib import Path
@@ -61,6 +62,10 @@ def test_a_draw_is_its_family_scaled(mixture):
         else:
             assert isinstance(s.network, NetworkFile) and s.network == fam.network
             assert d.speed_scale is None and d.lane_width is None
+        style = dict(d.world)
+        assert set(style) == {"interior_fill", "tall_fraction", "tree_probability"}
+        assert 0.3 <= style["interior_fill"] <= 0.95 and 0.0 <= style["tall_fraction"] <= 0.25
+        assert s.world == replace(fam.world, **style) and s.world.storeys == fam.world.storeys
         # the mixture's sensor, ROI and duration; the family's world, ego and warm-up
         assert (s.sensor, s.roi, s.duration, s.seed) == (mixture.sensor, 100.0, 60.0, seed)
         assert (s.ego, s.warmup, s.fleet) == (fam.ego, fam.warmup, fam.fleet)
@@ -87,6 +92,14 @@ def _write(tmp_path: Path, body: str) -> Path:
         ('[mixture]\nfamilies = { "mixture" = 1 }\n', "a family cannot itself be a mixture"),
         ('[mixture]\nfamilies = { urban-grid = 1 }\n[network]\ngenerator = "grid"\n', "unknown key 'network'"),
         ("[mixture]\n", "missing required key 'mixture.families'"),
+        (
+            "[mixture]\nfamilies = { urban-grid = 1 }\nworld = { interior_fill = [0.5, 1.5] }\n",
+            "mixture.world.interior_fill",
+        ),
+        (
+            "[mixture]\nfamilies = { urban-grid = 1 }\nworld = { storeys = [2, 4] }\n",
+            "unknown key 'mixture.world.storeys'",
+        ),
         (
             "[mixture]\nfamilies = { urban-grid = 1 }\nlane_width = [3.6, 3.0]\n",
             "mixture.lane_width: expected [low, high]",
@@ -162,4 +175,29 @@ def test_a_lane_width_out_of_range_is_refused(tmp_path, width):
     path = tmp_path / "w.toml"
     path.write_text(TINY.read_text().replace("[network]\n", f"[network]\nlane_width = {width}\n"))
     with pytest.raises(ScenarioError, match=r"network\.lane_width: expected a (number >= 2\.5|width in \[2\.5, 5\] m)"):
+        scenarios.load(path, check_network=False)
+
+
+def test_the_default_world_style_is_the_builders_default():
+    """A scenario without [world] builds exactly the world (and cache entry) it built before styles."""
+    from simlidar.scenario import WorldStyle
+    from simlidar.world import WorldParams
+
+    assert WorldParams.styled(**WorldStyle().as_dict()) == WorldParams()
+    assert scenarios.load(TINY, check_network=False).world == WorldStyle()
+
+
+@pytest.mark.parametrize(
+    "table, culprit",
+    [
+        ("interior_fill = 1.5", "world.interior_fill: expected a fraction in [0, 1]"),
+        ("storeys = [8, 2]", "world.storeys: expected [low, high] whole storeys"),
+        ("light_spacing = 1.0", "world.light_spacing: expected a number >= 5"),
+        ("trees = 0.5", "unknown key 'world.trees'"),
+    ],
+)
+def test_a_bad_world_table_is_refused(tmp_path, table, culprit):
+    path = tmp_path / "w.toml"
+    path.write_text(TINY.read_text() + f"\n[world]\n{table}\n")
+    with pytest.raises(ScenarioError, match=re.escape(culprit)):
         scenarios.load(path, check_network=False)

@@ -232,3 +232,21 @@ def test_rays_from_above_hit_what_the_map_says(grid_world, grid_map):
     for cls in (Semantic.ROAD, Semantic.SIDEWALK, Semantic.CROSSING, Semantic.TERRAIN):
         assert np.any(checked & (want == cls)), cls
     np.testing.assert_array_equal(hit[checked], want[checked])
+
+
+def test_a_world_style_builds_sparser_and_barer_streets(grid_network, grid_world):
+    """interior_fill 0 and tree_probability 0 (a scenario's [world]): fewer buildings, no trees."""
+    from simlidar.classes import Semantic
+    from simlidar.world.builder import WorldParams, build_static_world
+
+    bare = build_static_world(
+        grid_network, seed=0,
+        params=WorldParams.styled(interior_fill=0.0, tall_fraction=0.1, storeys=(2, 8), tree_probability=0.0,
+                                  light_spacing=30.0),
+    )  # fmt: skip
+
+    def faces(world, cls):
+        return int((world.mesh.semantic == cls).sum())
+
+    assert faces(grid_world, Semantic.VEGETATION) > 0 and faces(bare, Semantic.VEGETATION) == 0
+    assert 0 < faces(bare, Semantic.BUILDING) < faces(grid_world, Semantic.BUILDING)
