@@ -66,8 +66,13 @@ class GenerationPlan:
 
     @property
     def weather(self) -> Weather:
-        """The weather every sequence is swept in."""
+        """The weather every sequence is swept in (a mixture drawing the weather: each its own, see
+        :meth:`weather_of`; this is then the mixture's clear default)."""
         return self.weather_override if self.weather_override is not None else self.scenario.weather
+
+    def weather_of(self, scenario: Scenario) -> Weather:
+        """The weather a sequence of ``scenario`` (the plan's, with the sequence's seed) is swept in."""
+        return self.weather_override if self.weather_override is not None else scenario.weather
 
     @property
     def spec(self) -> LidarSpec:
@@ -81,6 +86,8 @@ class GenerationPlan:
         if not self.weather.clear or self.weather_override is not None:
             origin = "scenario" if self.weather_override is None else "--weather"
             weather = {"weather": self.weather.as_dict(), "weather_from": origin}
+        elif self.scenario.mixture is not None and self.scenario.mixture.weathers:
+            weather = {"weather_from": "mixture"}  # each sequence's draw records its weather
         return {
             "format": FORMAT_NAME,
             "version": FORMAT_VERSION,

@@ -38,15 +38,17 @@ def _scanner_for(plan: GenerationPlan, scenario: Scenario, static: LabelledMesh,
     """The process's scanner for ``plan`` (kept from its previous sequence where the sensor, effects
     and fleet are the same), scanning ``static``."""
     global _scanner
-    key = (json.dumps(spec_to_dict(plan.spec)), plan.ideal, plan.weather, scenario.name, scenario.all_vtypes,
-           scenario.roi, threads, str(cache_dir))  # fmt: skip
+    key = (json.dumps(spec_to_dict(plan.spec)), plan.ideal, scenario.name, scenario.all_vtypes, scenario.roi,
+           threads, str(cache_dir))  # fmt: skip
+    weather = plan.weather_of(scenario)
     if _scanner is not None and _scanner[0] == key:
         scanner = _scanner[1]
         scanner.set_static(static)
+        scanner.weather = weather  # a mixture's sequences may each draw their own
     else:
         _scanner = None  # its assets go before the next scanner's arrive
         scanner = Scanner(
-            plan.spec, static, scenario, ideal=plan.ideal, threads=threads, cache_dir=cache_dir, weather=plan.weather
+            plan.spec, static, scenario, ideal=plan.ideal, threads=threads, cache_dir=cache_dir, weather=weather
         )
         _scanner = (key, scanner)
     return scanner

@@ -14,6 +14,11 @@ A mixture file has a ``[mixture]`` table instead of ``[network]``, ``[traffic]``
     lane_width = [3.0, 3.6]      # m, uniform, a generated network's lanes (optional)
     world = { interior_fill = [0.3, 0.95], tree_probability = [0.3, 1.0] }   # the world's style (optional)
 
+    [mixture.weather]            # drawn per sequence (optional; else [weather] for all)
+    clear = 0.7
+    fog = { weight = 0.1, visibility_m = [50, 300] }
+    rain = { weight = 0.2, rate_mm_h = [2, 40] }
+
     [sensor]
     preset = "hdl32e"
 
@@ -89,6 +94,9 @@ def mixture_from_mapping(
     world = mix.table("world")
     spans = [(key, _range(world, key, limits, None)) for key, limits in _WORLD_LIMITS.items() if world.has(key)]
     world.finish(set(_WORLD_LIMITS))
+    weathers = _weathers(mix.table("weather")) if mix.has("weather") else ()
+    if weathers and top.has("weather"):
+        raise ScenarioError(f"{where}: weather: give either [weather] (every sequence's) or [mixture.weather] (drawn)")
     mix.finish()
     top.finish()
     mixture = Mixture(
@@ -101,6 +109,7 @@ def mixture_from_mapping(
         weather=weather,
         families=tuple(MixtureFamily(s, w / total) for s, w in families),
         world=tuple(spans),
+        weathers=weathers,
         source=source,
         **scales,
     )
@@ -120,6 +129,31 @@ def _family(name: str, base: Path, where: str, known_sensors: SensorCheck | None
     if check_network:
         check_scenario_network(family)
     return family
+
+
+# What each kind's range draws, and its bounds: fog's MOR (m), rain's and snow's rate (mm/h).
+_WEATHER_VALUES = {"fog": ("visibility_m", (1.0, 10_000.0)), "rain": ("rate_mm_h", (0.0, 500.0)),
+                   "snow": ("rate_mm_h", (0.0, 100.0))}  # fmt: skip
+
+
+def _weathers(t: Table) -> tuple[tuple[str, float, tuple[float, float] | None], ...]:
+    """``[mixture.weather]``: ``clear = WEIGHT``, ``fog = { weight = W, visibility_m = [lo, hi] }``,
+    ``rain`` / ``snow = { weight = W, rate_mm_h = [lo, hi] }``; weights normalised."""
+    out = []
+    for kind in t.data:
+        if kind == "clear":
+            out.append(("clear", t.number("clear", minimum=0.0, strict=True), None))
+            continue
+        if kind not in _WEATHER_VALUES:
+            raise t.fail(kind, f"one of clear, {', '.join(_WEATHER_VALUES)} (a weather kind)", show=False)
+        key, limits = _WEATHER_VALUES[kind]
+        k = t.table(kind)
+        out.append((kind, k.number("weight", minimum=0.0, strict=True), _range(k, key, limits, None)))
+        k.finish({"weight", key})
+    if not out:
+        raise ScenarioError(f"{t.where}: {t.prefix}: expected at least one weather kind")
+    total = sum(w for _, w, _ in out)
+    return tuple((kind, w / total, span) for kind, w, span in out)
 
 
 def _range(t: Table, key: str, limits: tuple[float, float], default) -> tuple[float, float]:

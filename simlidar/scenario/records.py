@@ -383,6 +383,7 @@ class MixtureDraw:
     speed_scale: float | None
     lane_width: float | None = None
     world: tuple[tuple[str, float], ...] = ()  # (WorldStyle field, value) for each style drawn
+    weather: Weather | None = None  # where the mixture draws the weather
 
     def as_dict(self) -> dict:
         out = {"family": self.family, "traffic_scale": self.traffic_scale, "speed_scale": self.speed_scale}
@@ -390,6 +391,8 @@ class MixtureDraw:
             out["lane_width"] = self.lane_width
         if self.world:
             out["world"] = dict(self.world)
+        if self.weather is not None:
+            out["weather"] = self.weather.as_dict()
         return out
 
 
@@ -415,6 +418,8 @@ class Mixture:
     speed_scale: tuple[float, float] = (1.0, 1.0)
     lane_width: tuple[float, float] | None = None  # m, uniform; None: the families' own widths
     world: tuple[tuple[str, tuple[float, float]], ...] = ()  # (WorldStyle field, uniform range), field order
+    # (kind, weight, uniform range of its value or None for clear), weights normalised; () keeps ``weather``
+    weathers: tuple[tuple[str, float, tuple[float, float] | None], ...] = ()
     source: Path | None = None
 
     def draw(self, seed: int) -> Scenario:
@@ -427,6 +432,7 @@ class Mixture:
         speed_scale = round(float(rng.uniform(*self.speed_scale)), 4)
         width = None if self.lane_width is None else round(float(rng.uniform(*self.lane_width)), 2)
         style = tuple((key, round(float(rng.uniform(*span)), 3)) for key, span in self.world)
+        weather = self._draw_weather(rng) if self.weathers else None
         network = family.network
         generated = isinstance(network, GeneratedNetwork)
         if generated:
@@ -442,8 +448,9 @@ class Mixture:
 
         t = family.traffic
         drawn = MixtureDraw(
-            family.name, traffic_scale, speed_scale if generated else None, width if generated else None, style
-        )
+            family.name, traffic_scale, speed_scale if generated else None, width if generated else None, style,
+            weather,
+        )  # fmt: skip
         return replace(
             family,
             name=self.name,
@@ -452,7 +459,7 @@ class Mixture:
             duration=self.duration,
             roi=self.roi,
             sensor=self.sensor,
-            weather=self.weather,
+            weather=self.weather if weather is None else weather,
             network=network,
             traffic=Traffic(scaled(t.vehicles), scaled(t.bicycles), scaled(t.pedestrians)),
             world=replace(family.world, **dict(style)),
@@ -460,3 +467,11 @@ class Mixture:
             mixture=self,
             drawn=drawn,
         )
+
+    def _draw_weather(self, rng: np.random.Generator) -> Weather:
+        """A kind by its weight, then its value (fog's visibility, rain's or snow's rate) uniformly."""
+        kind, _, span = self.weathers[int(rng.choice(len(self.weathers), p=[w for _, w, _ in self.weathers]))]
+        if span is None:
+            return Weather()
+        value = round(float(rng.uniform(*span)), 1)
+        return Weather(kind, visibility_m=value) if kind == "fog" else Weather(kind, rate_mm_h=value)

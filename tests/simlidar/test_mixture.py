@@ -36,11 +36,19 @@ def test_the_same_seed_draws_the_same(mixture):
     assert mixture.with_seed(123).with_seed(9) == mixture.with_seed(9)  # a draw draws again
 
 
-def test_families_are_drawn_by_their_weights(mixture):
+def test_families_and_weathers_are_drawn_by_their_weights(mixture):
     seeds = range(3000)
-    counts = Counter(mixture.mixture.draw(s).drawn.family for s in seeds)
+    draws = [mixture.mixture.draw(s) for s in seeds]
+    counts = Counter(d.drawn.family for d in draws)
     for family in mixture.mixture.families:
         assert counts[family.scenario.name] / len(seeds) == pytest.approx(family.weight, abs=0.03)
+    kinds = Counter(d.weather.kind for d in draws)
+    for kind, weight, span in mixture.mixture.weathers:
+        assert kinds[kind] / len(seeds) == pytest.approx(weight, abs=0.03)
+        values = [d.weather.visibility_m or d.weather.rate_mm_h for d in draws if d.weather.kind == kind]
+        if span is not None:
+            assert span[0] <= min(values) and max(values) <= span[1]
+    assert all(d.drawn.weather == d.weather for d in draws)
 
 
 def test_a_draw_is_its_family_scaled(mixture):
@@ -101,6 +109,22 @@ def _write(tmp_path: Path, body: str) -> Path:
             "unknown key 'mixture.world.storeys'",
         ),
         (
+            "[mixture]\nfamilies = { urban-grid = 1 }\nweather = { hail = 1 }\n",
+            "mixture.weather.hail: expected one of clear",
+        ),
+        (
+            "[mixture]\nfamilies = { urban-grid = 1 }\nweather = { fog = { weight = 1, visibility_m = [0, 9] } }\n",
+            "mixture.weather.fog.visibility_m",
+        ),
+        (
+            "[mixture]\nfamilies = { urban-grid = 1 }\nweather = { rain = { weight = 1 } }\n",
+            "mixture.weather.rain.rate_mm_h",
+        ),
+        (
+            '[mixture]\nfamilies = { urban-grid = 1 }\nweather = { clear = 1 }\n[weather]\nkind = "fog"\n',
+            "give either [weather]",
+        ),
+        (
             "[mixture]\nfamilies = { urban-grid = 1 }\nlane_width = [3.6, 3.0]\n",
             "mixture.lane_width: expected [low, high]",
         ),
@@ -132,7 +156,8 @@ def test_a_mixture_dataset_records_each_sequences_draw(tmp_path, world_cache):
     path = _write(
         tmp_path,
         f'name = "tiny-mix"\nduration = 1.0\nroi = 80.0\n[mixture]\n'
-        f'families = {{ "{TINY}" = 1, "tiny-other.toml" = 1 }}\ntraffic_scale = [0.8, 1.2]\n',
+        f'families = {{ "{TINY}" = 1, "tiny-other.toml" = 1 }}\ntraffic_scale = [0.8, 1.2]\n'
+        "[mixture.weather]\nclear = 1\nrain = { weight = 1, rate_mm_h = [80, 120] }\n",
     )
     from simlidar.generate import generate, make_plan
 
@@ -144,6 +169,18 @@ def test_a_mixture_dataset_records_each_sequences_draw(tmp_path, world_cache):
     assert {r["family"] for r in records} == {"tiny-test", "tiny-other"}  # both drawn in four sequences
     assert json.loads((tmp_path / "ds" / "manifest.json").read_text())["sequences"] == manifest["sequences"]
     assert sum(manifest["frames_written"]) == 12
+    assert manifest["weather_from"] == "mixture" and "weather" not in manifest
+    # each sequence swept in the weather it drew: rain drops' returns exactly where it rained
+    import simlidar.dataset
+    from simlidar.classes import Semantic
+
+    ds = simlidar.dataset.open(tmp_path / "ds")
+    rainy = [r["weather"]["kind"] == "rain" for r in records]
+    assert any(rainy) and not all(rainy)
+    drops = Counter()
+    for i in range(len(ds)):
+        drops[ds[i].sequence] += int((ds[i].sweep.label == Semantic.WEATHER).sum())
+    assert [drops[k] > 0 for k in range(len(records))] == rainy, drops
     # a sequence's SUMO network is its family's: a 3 x 3 grid or a 2 x 3 one
     junctions = {}
     for i, r in enumerate(records):
