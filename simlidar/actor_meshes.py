@@ -16,11 +16,11 @@ from pathlib import Path
 
 import numpy as np
 
-from .assets import AssetLibrary, PhaseCycle, kind_for_vtype, phase_cycle
+from .assets import Asset, AssetLibrary, PhaseCycle, kind_for_vtype, phase_cycle
 from .geometry import pose_from_xyz_yaw
 from .lidar import SpinningLidar
 from .scenario import FRAME_PERIOD, VType
-from .traffic import TrafficState
+from .traffic import EgoState, TrafficState
 from .world.cache import default_cache_dir
 
 __all__ = ["ActorMeshes"]
@@ -95,6 +95,14 @@ class ActorMeshes:
             order = np.argsort(all_ids, kind="stable")
             self._ids, self._slot_of_id = all_ids[order], all_rows[order]
         return rows
+
+    def ego_asset(self, ego: EgoState) -> Asset:
+        """The ego vehicle's own mesh: the asset its vType and SUMO size give, picked as any actor's (its
+        id, the salt) in its first pose, so the ego looks as it would to another car's LiDAR."""
+        vtype = self._vtypes.get(ego.vtype)
+        kind = kind_for_vtype(ego.vclass, vtype.gui_shape if vtype else None)
+        l, w, h = (float(v) for v in ego.size)
+        return self.library.for_actor(ego.id, kind, l, w, h, phase=0, salt=self.salt)
 
     def _group(self, cycle: PhaseCycle) -> int:
         if cycle not in self._cycles:

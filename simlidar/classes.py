@@ -24,6 +24,7 @@ class Semantic(IntEnum):
     PEDESTRIAN = 11
     BICYCLE = 12
     WEATHER = 13  # a return from the weather (fog, a rain drop, a snowflake): never an actor's
+    EGO = 14  # a return from the ego vehicle's own body (kept only with ego_body = "keep"): never an actor's
 
 
 # The classes an actor (a moving, tracked object) can have; the detector's classes.

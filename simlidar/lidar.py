@@ -33,6 +33,7 @@ from .geometry import invert, rotation_log
 from .mesh import LabelledMesh
 from .raycast import RayCaster, _pool
 from .schema import SWEEP
+from .sensor.body import EgoBody, apply_ego_body, self_returns
 from .sensor.effects import NEAR_FIELD_RANGE, Effects, detection_threshold
 from .sensor.returns import (
     EDGE_THRESHOLD,
@@ -203,6 +204,20 @@ class SpinningLidar:
         self._asset_normals.extend(caster.normals)
         return self.num_assets - 1
 
+    def ego_body(self, mesh: LabelledMesh, body_to_sensor: np.ndarray, keep: bool = False) -> EgoBody:
+        """The ego's body (``mesh`` in its own frame, at ``body_to_sensor`` (4, 4)) as each pixel's ray meets
+        it: cast once in the sensor frame, where the body is static (simlidar.sensor.body)."""
+        caster = RayCaster(mesh.transformed(_check_pose("body_to_sensor", body_to_sensor)), np.zeros(3), self.threads)
+        dirs = np.ascontiguousarray(self._dirs, dtype=np.float32)
+        dist, face = caster.cast(np.zeros_like(dirs), dirs)
+        hit = face >= 0
+        f = face[hit]
+        reflect, cos_inc, point = np.zeros_like(dist), np.zeros_like(dist), np.zeros((len(dist), 3))
+        reflect[hit] = mesh.reflectivity[f]
+        cos_inc[hit] = np.abs(np.einsum("ij,ij->i", caster.normals[f], dirs[hit]))
+        point[hit] = dist[hit, None].astype(np.float64) * dirs[hit]
+        return EgoBody(dist, reflect, cos_inc, point, keep=keep)
+
     def set_static(self, static: LabelledMesh) -> None:
         """Scan another static world from now on (its BVH built here); the actor assets stay registered.
         Setting the mesh already scanned does nothing."""
@@ -264,6 +279,21 @@ class SpinningLidar:
         effects (an int or a Generator). ``weather`` (default clear) adds fog, rain or snow
         (simlidar.sensor.weather); clear weather gives the very bytes of a sweep without it.
         """
+        return self.sweep_with_body(sensor_start, sensor_end, t_end, actors, effects, rng, weather)[0]
+
+    def sweep_with_body(
+        self,
+        sensor_start: np.ndarray,
+        sensor_end: np.ndarray,
+        t_end: float,
+        actors: ActorPoses | None = None,
+        effects: Effects | None = None,
+        rng: np.random.Generator | int | None = None,
+        weather: Weather | None = None,
+        body: EgoBody | None = None,
+    ) -> tuple[Sweep, np.ndarray | None]:
+        """:meth:`sweep` with the ego's ``body`` (:meth:`ego_body`) in the scene, and its self-returns (H, W) bool
+        (None without a body): removed, or kept as Semantic.EGO (simlidar.sensor.body)."""
         spec = self.spec
         effects = Effects() if effects is None else effects
         s0 = _check_pose("sensor_start", sensor_start)
@@ -359,7 +389,14 @@ class SpinningLidar:
             prepared.set()
             for future in jobs:
                 future.result()
-        return Sweep(
+        mask = None if body is None else self_returns(body, buf.dist)
+        if body is not None:  # after every pass: the body only takes pixels (simlidar.sensor.body)
+            second = out2.flat() if third else None
+            moved = invert(s1) @ s0  # the body's start pose in the end frame, as the sensor's
+            apply_ego_body(
+                body, mask, out, second, spec, effects, key, self._u, buf.dirs_w, track.shift, track.r1, moved
+            )
+        sweep = Sweep(
             range=out.range.reshape(h, w),
             intensity=out.intensity.reshape(h, w),
             xyz=out.xyz.reshape(h, w, 3),
@@ -374,6 +411,7 @@ class SpinningLidar:
             time_offset=self._time_offset,
             second=out2.second(h, w) if dual else None,
         )
+        return sweep, None if mask is None else mask.reshape(h, w)
 
     def _weather_model(self, weather: Weather | None) -> WeatherModel:
         """The kernel's tables for ``weather`` (built once per weather; a sequence has one)."""

@@ -35,6 +35,7 @@ CLASS_COLOURS: dict[int, tuple[float, float, float]] = {
     Semantic.PEDESTRIAN: (0.95, 0.25, 0.20),
     Semantic.BICYCLE: (0.95, 0.55, 0.05),
     Semantic.WEATHER: (0.55, 0.95, 1.00),  # fog, drops, flakes: pale cyan, apart from every surface
+    Semantic.EGO: (1.00, 0.40, 0.85),  # the ego's own body (kept self-returns): pink, apart from the actors
 }
 # One colour per signal state, as the lights show them; off and unknown grey.
 SIGNAL_COLOURS: dict[int, tuple[float, float, float]] = {

@@ -10,6 +10,10 @@ Per 0.1 s state, in order: :meth:`Scanner.push` gives it track ids and reads out
 :meth:`Scanner.sweep` scans the rotation that ended at a pushed step, the sensor and every actor
 interpolated between that step's state and the one before (the rolling shutter);
 :meth:`Scanner.frame` adds the labels, as the dataset's frame arrays (once the step's future is in).
+
+With the sensor's ``ego_body`` on ("drop" or "keep"), the ego's own mesh (the asset its vType and size
+give, as any actor's) occludes the sweep: cast once per ego asset in the sensor frame, where it is
+static (simlidar.sensor.body); a frame then carries its self-returns mask (``self_return``).
 """
 
 from __future__ import annotations
@@ -20,16 +24,17 @@ from pathlib import Path
 import numpy as np
 
 from .actor_meshes import ActorMeshes
-from .geometry import interpolate
+from .geometry import interpolate, invert, make_pose
 from .labels import StateWindow, TrackRegistry, frame_labels
 from .lidar import ActorPoses, SpinningLidar, sweep_motion
 from .mesh import LabelledMesh
 from .scenario import FRAME_PERIOD, FUTURE_HORIZON, Scenario
 from .schema import FUTURE_STEPS, PAST_STEPS, SWEEP_NAMES
 from .sensor import Effects, LidarSpec, load_spec, mount_pose
+from .sensor.body import EgoBody
 from .sensor.weather import Weather
 from .sweep import SECOND_RETURN_FIELDS, Sweep
-from .traffic import TrafficState
+from .traffic import EgoState, TrafficState
 
 __all__ = ["REACH_MARGIN_M", "ScannedStep", "Scanner", "first_frame_step", "sensor_for"]
 
@@ -99,6 +104,7 @@ class Scanner:
         self.lidar = SpinningLidar(spec, static, threads=threads)
         self.meshes = ActorMeshes(self.lidar, scenario.all_vtypes, salt=scenario.name, cache_dir=cache_dir)
         self.fine_types = {m.vtype.name: fine for fine, members in scenario.fleet for m in members}
+        self._bodies: dict[tuple, EgoBody] = {}  # (id of the ego's asset, its height) -> its hits; a few
         self.begin(scenario.seed, scenario.warmup)
 
     def set_static(self, static: LabelledMesh) -> None:
@@ -135,10 +141,32 @@ class Scanner:
         """The frame number of a step within its sequence (0 at :func:`first_frame_step`)."""
         return step - self.first_step
 
+    def ego_body(self, ego: EgoState) -> EgoBody | None:
+        """The ego's body as the pixels' rays meet it (None where the sensor's ``ego_body`` is "off"):
+        cast the first time this ego asset is seen (a new sequence's ego may differ), then kept."""
+        if self.spec.ego_body == "off":
+            return None
+        asset = self.meshes.ego_asset(ego)
+        key = (id(asset), float(ego.size[2]))
+        body = self._bodies.get(key)
+        if body is None:
+            if len(self._bodies) >= 16:  # a long-lived scanner that met many egos keeps the recent ones
+                self._bodies.pop(next(iter(self._bodies)))
+            # the asset's origin is its box centre, half its height above the vehicle frame's (EgoState.pose)
+            to_sensor = invert(self.spec.mount) @ make_pose(np.eye(3), [0.0, 0.0, float(ego.size[2]) / 2.0])
+            body = self._bodies[key] = self.lidar.ego_body(asset.mesh, to_sensor, keep=self.spec.ego_body == "keep")
+        return body
+
     def sweep(self, step: int) -> tuple[Sweep, np.ndarray]:
         """The rotation that ended at pushed step ``step`` (from a step on or after the first frame's),
         and the sensor's motion over it (6,) (:func:`simlidar.lidar.sweep_motion`). The ego must be on
         the road at ``step``."""
+        sweep, motion, _ = self.scan(step)
+        return sweep, motion
+
+    def scan(self, step: int) -> tuple[Sweep, np.ndarray, np.ndarray | None]:
+        """:meth:`sweep`, and its self-returns (H, W) bool: the pixels the ego's body blocked (None where
+        the sensor's ``ego_body`` is "off")."""
         k = self.frame_index(step)
         if k < 0:
             raise ValueError(f"step {step} comes before the sequence's first frame (step {self.first_step})")
@@ -162,15 +190,17 @@ class Scanner:
         actors = ActorPoses(scanned.asset[near], scanned.tracks[near], start, end)
         s0, s1 = self.spec.sensor_pose(ego_start), self.spec.sensor_pose(ego.pose)
         rng = np.random.default_rng([self.seed, k])
-        sweep = self.lidar.sweep(s0, s1, entry.state.time, actors, effects=self.effects, rng=rng, weather=self.weather)
-        return sweep, sweep_motion(s0, s1)
+        sweep, self_return = self.lidar.sweep_with_body(
+            s0, s1, entry.state.time, actors, self.effects, rng, self.weather, body=self.ego_body(ego)
+        )
+        return sweep, sweep_motion(s0, s1), self_return
 
     def frame(self, step: int) -> dict[str, np.ndarray]:
         """The dataset arrays of the frame at pushed step ``step``: its sweep and its labels
         (the states up to ``FUTURE_HORIZON`` after it must have been pushed)."""
         if self.window.get(step + round(FUTURE_HORIZON / FRAME_PERIOD)) is None:
             raise ValueError(f"step {step}: its future is not pushed yet")
-        sweep, motion = self.sweep(step)
+        sweep, motion, self_return = self.scan(step)
         labels = frame_labels(
             self.window, step, sweep.pose, self.roi, self._steps[step].size, sweep.instance, self.fine_types
         )
@@ -179,5 +209,7 @@ class Scanner:
         arrays.update({name: getattr(sweep, name) for name in SWEEP_NAMES})
         if sweep.second is not None:  # a dual-return sensor's (simlidar.schema.SECOND_RETURN)
             arrays.update({f"{name}2": getattr(sweep.second, name) for name in SECOND_RETURN_FIELDS})
+        if self_return is not None:  # the ego's body is in the scene (simlidar.schema.EGO_BODY)
+            arrays["self_return"] = self_return
         arrays.update(labels.arrays())
         return arrays

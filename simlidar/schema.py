@@ -34,6 +34,7 @@ __all__ = [
     "ARRAYS",
     "BY_NAME",
     "CODEC",
+    "EGO_BODY",
     "FRAME",
     "FUTURE_STEPS",
     "LABELS",
@@ -237,7 +238,15 @@ SECOND_RETURN: tuple[FrameArray, ...] = (
 SECOND_RETURN_READ = tuple(a for a in SECOND_RETURN if a.returned)  # what the reader gives of it
 SECOND_RETURN_WRITTEN = tuple(a for a in SECOND_RETURN if a.stage != "codec")  # what a writer takes
 
-BY_NAME: Mapping[str, FrameArray] = MappingProxyType({a.name: a for a in (*ARRAYS, *SECOND_RETURN)})
+# The ego's self-returns: only in the frames of a sensor whose ``ego_body`` is on ("drop" or "keep",
+# docs/lidar.md); every other dataset's shards hold none (and read as they did), as SECOND_RETURN.
+EGO_BODY: tuple[FrameArray, ...] = (
+    FrameArray("self_return", "|b1", ("H", "W"), "", "sweep",
+               "the ego's own body blocked the beam (its return removed, or kept as Semantic.EGO)",
+               storage={3: STORED}),
+)  # fmt: skip
+
+BY_NAME: Mapping[str, FrameArray] = MappingProxyType({a.name: a for a in (*ARRAYS, *SECOND_RETURN, *EGO_BODY)})
 FRAME = tuple(a for a in ARRAYS if a.stage == "frame")
 SWEEP = tuple(a for a in ARRAYS if a.stage == "sweep")
 LABELS = tuple(a for a in ARRAYS if a.stage == "labels")
@@ -287,10 +296,10 @@ def signal_count(arrays: Mapping[str, np.ndarray]) -> int | None:
 
 def _check_schema() -> None:
     """What every entry must keep to (run at import: a wrong new entry fails at once)."""
-    if len(BY_NAME) != len(ARRAYS) + len(SECOND_RETURN):
+    if len(BY_NAME) != len(ARRAYS) + len(SECOND_RETURN) + len(EGO_BODY):
         raise ValueError("frame array names must be distinct")
     versions = sorted({v for a in ARRAYS for v, _ in a.storage})
-    for a in (*ARRAYS, *SECOND_RETURN):
+    for a in (*ARRAYS, *SECOND_RETURN, *EGO_BODY):
         lead = {"sweep": ("H", "W"), "labels": ("N",), "codec": ("H", "W")}.get(a.stage, ())
         if a.stage == "labels" and a.shape[:1] == ("S",):
             lead = ("S",)  # a per-link label (signal states), not a per-actor one

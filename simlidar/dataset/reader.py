@@ -17,6 +17,7 @@ import numpy as np
 from ..errors import InputError
 from ..npzfile import NpzReader
 from ..schema import (
+    EGO_BODY,
     LABEL_NAMES,
     LABELS,
     READER_ARRAYS,
@@ -50,6 +51,7 @@ DERIVATIONS: dict[str, Callable[[dict[str, np.ndarray], Beams], np.ndarray]] = {
 }
 _READ_NAMES = tuple(a.name for a in READER_ARRAYS)
 _SECOND_NAMES = tuple(a.name for a in SECOND_RETURN_READ)  # a dual-return dataset's frames have these too
+_BODY_NAMES = tuple(a.name for a in EGO_BODY)  # and those of a sensor with the ego's body on, these
 _LABELS_READ = ("timestamp", "ego_pose", *LABEL_NAMES)  # what Dataset.labels reads: no per-pixel array
 
 
@@ -111,6 +113,8 @@ class Frame(LabelAccess):
     map:          the sequence's HD-map layers: ``map.rasterize(pose, size_m, resolution_m)``
                   (pose: grid centre -> world, e.g. ``ego_pose``) and ``map.layers``.
     sequence:     index of the frame's sequence; index_in_sequence: its place there.
+    self_return:  (H, W) bool, the pixels the ego's own body blocked (docs/lidar.md), where the sensor's
+                  ``ego_body`` was on; None otherwise (and in the frames ``Dataset.labels`` gives).
     """
 
     sweep: Sweep | None
@@ -120,6 +124,7 @@ class Frame(LabelAccess):
     map: object
     sequence: int
     index_in_sequence: int
+    self_return: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -155,7 +160,13 @@ class Dataset(Sequence[Frame]):
         self.weather = Weather(**self.manifest.get("weather", {"kind": "clear"}))
         # a dual-return sensor's frames hold a second return (docs/returns.md); no other's do
         self.has_second_return = self.sensor.returns == "dual"
-        self.array_names = _READ_NAMES + (_SECOND_NAMES if self.has_second_return else ())
+        # a sensor with the ego's body on, its self-returns (docs/lidar.md); datasets from before it: off
+        self.has_self_return = self.sensor.ego_body != "off"
+        self.array_names = (
+            _READ_NAMES
+            + (_SECOND_NAMES if self.has_second_return else ())
+            + (_BODY_NAMES if self.has_self_return else ())
+        )
         per_shard = int(self.manifest["frames_per_shard"])
         self._locations: list[_Location] = []
         for seq, frames in zip(self.manifest["sequences"], self.manifest["frames_written"], strict=True):
@@ -306,6 +317,7 @@ class Dataset(Sequence[Frame]):
 
     def _frame(self, loc: _Location, a: dict[str, np.ndarray], sweep: Sweep | None) -> Frame:
         return Frame(
+            self_return=a.get("self_return"),
             sweep=sweep,
             ego_pose=a["ego_pose"],
             timestamp=float(a["timestamp"]),

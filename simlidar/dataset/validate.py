@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from ..io import sha256_file
-from ..schema import SECOND_RETURN, SECOND_RETURN_READ, frame_size, signal_count
+from ..schema import EGO_BODY, SECOND_RETURN, SECOND_RETURN_READ, frame_size, signal_count
 from .format import FRAME_ARRAYS, STORED_ARRAYS, frame_member, sequence_dir, shard_name
 from .reader import Dataset, DatasetError, frame_arrays
 from .shardfile import ShardError, ShardReader
@@ -103,6 +103,8 @@ def _check_shard_v2(path: Path, count: int, dataset: Dataset, previous: float | 
     specs = STORED_ARRAYS[dataset.version]
     if dataset.has_second_return:  # a dual-return sensor's frames store their second return too
         specs = specs + tuple(a for a in SECOND_RETURN if a.storage_in(dataset.version).kind == "stored")
+    if dataset.has_self_return:  # so do a sensor's with the ego's body on their self-returns
+        specs = specs + tuple(a for a in EGO_BODY if a.storage_in(dataset.version).kind == "stored")
     try:
         shard = ShardReader(path)
     except (OSError, ShardError) as exc:

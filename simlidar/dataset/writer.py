@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from ..io import atomic_write
-from ..schema import BY_NAME, SECOND_RETURN, SECOND_RETURN_WRITTEN, WRITER_ARRAYS, frame_size, signal_count
+from ..schema import BY_NAME, EGO_BODY, SECOND_RETURN, SECOND_RETURN_WRITTEN, WRITER_ARRAYS, frame_size, signal_count
 from ..sensor import LidarSpec
 from .format import FORMAT_VERSION, STORED_ARRAYS
 from .points import beam_geometry, encode_points
@@ -23,16 +23,21 @@ ENCODINGS: dict[str, Callable[[dict[str, np.ndarray], Beams], np.ndarray]] = {
     "points": lambda a, beams: encode_points(a["xyz"], a["range"], *beams, a["sensor_motion"]),
     "points2": lambda a, beams: encode_points(a["xyz2"], a["range2"], *beams, a["sensor_motion"]),
 }
-_WRITTEN = {a.name: a for a in WRITER_ARRAYS}
-_WRITTEN_DUAL = {**_WRITTEN, **{a.name: a for a in SECOND_RETURN_WRITTEN}}
 
 
-def frame_problems(arrays: dict[str, np.ndarray], h: int, w: int, second: bool = False) -> list[str]:
-    """What keeps ``arrays`` from being a frame a writer takes (``schema.WRITER_ARRAYS``, and with
-    ``second`` (a dual-return sensor) ``schema.SECOND_RETURN_WRITTEN`` too: every name present, no other,
-    each of its dtype and shape for H x W pixels, the frame's N actors and S signalised links), each
-    naming the array; [] for a good frame."""
-    written = _WRITTEN_DUAL if second else _WRITTEN
+def _written(second: bool, body: bool) -> dict:
+    extra = (SECOND_RETURN_WRITTEN if second else ()) + (EGO_BODY if body else ())
+    return {a.name: a for a in WRITER_ARRAYS + extra}
+
+
+def frame_problems(
+    arrays: dict[str, np.ndarray], h: int, w: int, second: bool = False, body: bool = False
+) -> list[str]:
+    """What keeps ``arrays`` from being a frame a writer takes (``schema.WRITER_ARRAYS``, with ``second``
+    (a dual-return sensor) ``schema.SECOND_RETURN_WRITTEN`` too, with ``body`` (the ego's body on)
+    ``schema.EGO_BODY`` too: every name present, no other, each of its dtype and shape for H x W pixels,
+    the frame's N actors and S signalised links), each naming the array; [] for a good frame."""
+    written = _written(second, body)
     missing = [name for name in written if name not in arrays]
     unknown = sorted(name for name in arrays if name not in written)
     out = [f"missing frame array {name!r}" for name in missing]
@@ -55,20 +60,21 @@ class FrameShardWriter:
     Frames come as ``schema.WRITER_ARRAYS`` (what the reader gives plus ``sensor_motion``); they are
     stored as ``STORED_ARRAYS[2]``: what v2 derives dropped, its codecs made (``ENCODINGS``), and each
     derived array checked to come back bit for bit before anything is written. A dual-return sensor's
-    frames carry the second return (``schema.SECOND_RETURN``) too, stored the same way; no other's do.
+    frames carry the second return (``schema.SECOND_RETURN``) too, stored the same way; no other's do;
+    and a sensor with the ego's body on, its self-returns (``schema.EGO_BODY``).
     """
 
     def __init__(self, path: Path, spec: LidarSpec):
         self._path = Path(path)
         self._shape = spec.shape
         self._second = spec.returns == "dual"
-        self._stored = STORED_ARRAYS[FORMAT_VERSION] + (
-            tuple(a for a in SECOND_RETURN if a.storage_in(FORMAT_VERSION).kind == "stored") if self._second else ()
+        self._body = spec.ego_body != "off"
+        extra = (SECOND_RETURN if self._second else ()) + (EGO_BODY if self._body else ())
+        self._stored = STORED_ARRAYS[FORMAT_VERSION] + tuple(
+            a for a in extra if a.storage_in(FORMAT_VERSION).kind == "stored"
         )
         self._lost = [
-            s
-            for s in WRITER_ARRAYS + (SECOND_RETURN_WRITTEN if self._second else ())
-            if s.storage_in(FORMAT_VERSION).kind != "stored"
+            s for s in _written(self._second, self._body).values() if s.storage_in(FORMAT_VERSION).kind != "stored"
         ]
         self._beams = beam_geometry(spec)
         self._ctx = atomic_write(self._path)
@@ -76,7 +82,7 @@ class FrameShardWriter:
 
     def add(self, arrays: dict[str, np.ndarray]) -> None:
         """Append one frame; a ValueError naming the array, with nothing written, for a frame that is not one."""
-        if problems := frame_problems(arrays, *self._shape, second=self._second):
+        if problems := frame_problems(arrays, *self._shape, second=self._second, body=self._body):
             raise ValueError(f"{self._path}: {'; '.join(problems)}")
         a = {name: np.asarray(value) for name, value in arrays.items()}
         stored = {}

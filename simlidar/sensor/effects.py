@@ -40,6 +40,7 @@ __all__ = [
     "draws_from_bits",
     "normal_quantile",
     "pixel_words",
+    "pixel_words_at",
     "return_intensity",
 ]
 
@@ -70,8 +71,13 @@ def pixel_words(key: int, n: int) -> np.ndarray:
     threads draw their own pixels' words in place, in any order, and a pixel's result never
     depends on how the image was split. The sweep takes ``key`` from its Generator (one word).
     """
+    return pixel_words_at(key, np.arange(n))
+
+
+def pixel_words_at(key: int, index: np.ndarray) -> np.ndarray:
+    """The words of :func:`pixel_words` of the pixels ``index`` (flat pixel numbers) alone."""
     with np.errstate(over="ignore"):
-        z = np.uint64(key) + (np.arange(1, n + 1, dtype=np.uint64) * _GOLDEN)
+        z = np.uint64(key) + ((np.asarray(index, dtype=np.uint64) + np.uint64(1)) * _GOLDEN)
         z = (z ^ (z >> np.uint64(30))) * _MIX1
         z = (z ^ (z >> np.uint64(27))) * _MIX2
     return z ^ (z >> np.uint64(31))

@@ -19,6 +19,7 @@ from ..geometry import make_pose
 from .rangeimage import column_azimuths
 
 __all__ = [
+    "EGO_BODY_MODES",
     "FOOTPRINT_MODES",
     "MAX_MOUNT_TILT_DEG",
     "RETURN_MODES",
@@ -40,6 +41,11 @@ RETURN_MODES = ("strongest", "last", "dual")
 # The beam's footprint: one ray per pixel ("off"), or sub-rays inside the footprint where the neighbours'
 # central rays disagree in range ("adaptive").
 FOOTPRINT_MODES = ("off", "adaptive")
+# The ego vehicle's own body in the sweep (docs/lidar.md, "The ego's body"): not in the scene ("off": a
+# spec built in code, and every dataset from before it existed), in the scene with its returns removed
+# as the real drivers do ("drop": the shipped presets), or in the scene with its returns kept, labelled
+# Semantic.EGO ("keep").
+EGO_BODY_MODES = ("off", "drop", "keep")
 
 
 class SpecError(InputError):
@@ -73,6 +79,8 @@ class LidarSpec:
                     "last" (the farthest echo) or "dual" (a second return where there are two).
     footprint:      ``FOOTPRINT_MODES``: "off" (default: one ray per pixel) or "adaptive" (sub-rays
                     inside the beam's footprint at range edges, mixed by the detection rule).
+    ego_body:       ``EGO_BODY_MODES``: "off" (default: the ego's body is not in the scene), "drop" (its
+                    body occludes and its returns are removed) or "keep" (they are kept, as Semantic.EGO).
     mount:          (4, 4) sensor -> vehicle pose.
     """
 
@@ -93,6 +101,7 @@ class LidarSpec:
     beam_divergence: float = 3e-3
     returns: str = "strongest"
     footprint: str = "off"
+    ego_body: str = "off"
     azimuth_offset: np.ndarray | None = None
     mount: np.ndarray = field(default_factory=lambda: np.eye(4))
     description: str = ""
@@ -140,6 +149,7 @@ class LidarSpec:
             ("beam_divergence", _finite(self.beam_divergence) and 0 < self.beam_divergence < 0.1, "in (0, 0.1) rad"),
             ("returns", self.returns in RETURN_MODES, "one of " + ", ".join(f"'{m}'" for m in RETURN_MODES)),
             ("footprint", self.footprint in FOOTPRINT_MODES, "one of " + ", ".join(f"'{m}'" for m in FOOTPRINT_MODES)),
+            ("ego_body", self.ego_body in EGO_BODY_MODES, "one of " + ", ".join(f"'{m}'" for m in EGO_BODY_MODES)),
         ]
         for key, ok, expected in checks:
             if not ok:
@@ -210,12 +220,14 @@ _KEYS = {
     "beam_divergence",
     "returns",
     "footprint",
+    "ego_body",
     "mount",
 }
 _OPTICS = ("pulse_width", "overlap_start", "overlap_end", "beam_divergence")  # the weather models' optics
 # Written into a manifest only where they differ from their defaults, so that a dataset of today's
-# sensor (strongest return, no footprint) has the manifest it had before they existed.
-_OPTIONAL = (*_OPTICS, "returns", "footprint")
+# sensor (strongest return, no footprint, no ego body) has the manifest it had before they existed
+# (and an old manifest, without ego_body, reads as "off": what it was made with).
+_OPTIONAL = (*_OPTICS, "returns", "footprint", "ego_body")
 
 
 def rpy_matrix(roll: float, pitch: float, yaw: float) -> np.ndarray:
