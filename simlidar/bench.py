@@ -16,15 +16,23 @@ from dataclasses import dataclass
 import numpy as np
 
 from .assets import make_asset
-from .geometry import pose_from_xyz_yaw
+from .geometry import invert, make_pose, pose_from_xyz_yaw
 from .lidar import ActorPoses, SpinningLidar
 from .mesh import LabelledMesh
 from .raycast import RayCaster, default_threads
 from .scenes import BLOCK, EXTENT, synthetic_city
 from .sensor import Effects, LidarSpec
+from .sensor.body import EgoBody
 from .sensor.weather import Weather
 
-__all__ = ["RETURN_VARIANTS", "BenchResult", "run_bench", "run_returns_bench", "run_weather_bench"]
+__all__ = [
+    "RETURN_VARIANTS",
+    "BenchResult",
+    "run_bench",
+    "run_ego_body_bench",
+    "run_returns_bench",
+    "run_weather_bench",
+]
 
 
 @dataclass(frozen=True)
@@ -154,24 +162,24 @@ def run_weather_bench(
     threads = threads or default_threads()
     _, _, lidar, frames = _bench_scene(spec, sweeps, actors, threads, seed)
     kinds = [Weather(), *weathers]
-    medians = _interleaved_medians([(lidar, weather) for weather in kinds], frames)
+    medians = _interleaved_medians([(lidar, weather, None) for weather in kinds], frames)
     return [
         _cost_row(spec, actors, threads, "weather", str(weather), median, medians[0], "ratio_to_clear")
         for weather, median in zip(kinds, medians, strict=True)
     ]
 
 
-def _interleaved_medians(sweepers: list[tuple[SpinningLidar, Weather | None]], frames) -> list[float]:
-    """Each (LiDAR, weather)'s median seconds per sweep over ``frames``: one warm-up sweep each (compiled
-    kernels, thread pool, the weather's tables), then all of them in turn frame by frame, so whatever
-    else the machine does hits them alike."""
-    for lidar, weather in sweepers:
-        lidar.sweep(*frames[0], rng=0, weather=weather)
+def _interleaved_medians(sweepers: list[tuple[SpinningLidar, Weather | None, EgoBody | None]], frames) -> list[float]:
+    """Each (LiDAR, weather, ego body)'s median seconds per sweep over ``frames``: one warm-up sweep each
+    (compiled kernels, thread pool, the weather's tables), then all of them in turn frame by frame, so
+    whatever else the machine does hits them alike."""
+    for lidar, weather, body in sweepers:
+        lidar.sweep_with_body(*frames[0], rng=0, weather=weather, body=body)
     seconds: list[list[float]] = [[] for _ in sweepers]
     for i, (s0, s1, t, act) in enumerate(frames):
-        for k, (lidar, weather) in enumerate(sweepers):
+        for k, (lidar, weather, body) in enumerate(sweepers):
             start = time.perf_counter()
-            lidar.sweep(s0, s1, t, act, rng=i, weather=weather)
+            lidar.sweep_with_body(s0, s1, t, act, rng=i, weather=weather, body=body)
             seconds[k].append(time.perf_counter() - start)
     return [float(np.median(x)) for x in seconds]
 
@@ -210,9 +218,36 @@ def run_returns_bench(
         SpinningLidar(spec.with_overrides(**kw), city, [asset], threads=threads) for _, kw, _ in RETURN_VARIANTS[1:]
     ]
     medians = _interleaved_medians(
-        [(lidar, w) for lidar, (_, _, w) in zip(lidars, RETURN_VARIANTS, strict=True)], frames
+        [(lidar, w, None) for lidar, (_, _, w) in zip(lidars, RETURN_VARIANTS, strict=True)], frames
     )
     return [
         _cost_row(spec, actors, threads, "variant", name, median, medians[0], "ratio_to_today")
         for (name, _, _), median in zip(RETURN_VARIANTS, medians, strict=True)
+    ]
+
+
+def run_ego_body_bench(
+    spec: LidarSpec, sweeps: int = 20, actors: int = 100, threads: int | None = None, seed: int = 0
+) -> list[dict]:
+    """The ego's body (the bench's car asset on the ego, simlidar.sensor.body) dropped and kept against
+    today's sweep without it, in one run on the bench's scene; each row's ``masked``: the fraction of the
+    sweep's pixels the body blocks; ``body_cast_ms``: its one cast (per ego asset, not per sweep), warm."""
+    threads = threads or default_threads()
+    _, asset, lidar, frames = _bench_scene(spec, sweeps, actors, threads, seed)
+    to_sensor = invert(spec.mount) @ make_pose(np.eye(3), [0.0, 0.0, -asset.bounds()[0, 2]])
+    lidar.ego_body(asset, to_sensor)  # warm-up: a process's first cast compiles the cast loop
+    start = time.perf_counter()
+    drop = lidar.ego_body(asset, to_sensor)
+    cast_ms = round(1e3 * (time.perf_counter() - start), 2)
+    keep = EgoBody(drop.dist, drop.reflect, drop.cos_inc, drop.point, keep=True)
+    variants = (("off", None), ("drop", drop), ("keep", keep))
+    medians = _interleaved_medians([(lidar, None, body) for _, body in variants], frames)
+    masked = round(float(drop.blocks.mean()), 4)
+    return [
+        {
+            **_cost_row(spec, actors, threads, "ego_body", name, median, medians[0], "ratio_to_today"),
+            "masked": 0.0 if body is None else masked,
+            "body_cast_ms": 0.0 if body is None else cast_ms,
+        }
+        for (name, body), median in zip(variants, medians, strict=True)
     ]

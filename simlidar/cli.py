@@ -76,12 +76,16 @@ def _cmd_scan(args: argparse.Namespace) -> None:
     )
 
 
-def _print_cost_rows(runs, label: tuple[str, int], ratio: tuple[str, str], as_json: bool) -> None:
-    """``bench --returns`` / ``--weather`` rows (an iterable of each sensor's rows), as JSON lines or a table
-    with the row's ``label`` column (key, width) and its ``ratio`` (key, heading) against today's sweep."""
+def _print_cost_rows(
+    runs, label: tuple[str, int], ratio: tuple[str, str], as_json: bool, extra: tuple[str, ...] = ()
+) -> None:
+    """``bench --returns`` / ``--weather`` / ``--ego-body`` rows (an iterable of each sensor's rows), as JSON
+    lines or a table with the row's ``label`` column (key, width), its ``ratio`` (key, heading) against
+    today's sweep, and the ``extra`` keys' columns."""
     (key, width), (ratio_key, ratio_head) = label, ratio
     if not as_json:
-        print(f"{'sensor':<10} {key:<{width}} {'rays':>7} {'actors':>6} {'ms/sweep':>9} {ratio_head:>8}")
+        heads = "".join(f" {name:>12}" for name in extra)
+        print(f"{'sensor':<10} {key:<{width}} {'rays':>7} {'actors':>6} {'ms/sweep':>9} {ratio_head:>8}{heads}")
     for rows in runs:
         for row in rows:
             if as_json:
@@ -89,16 +93,20 @@ def _print_cost_rows(runs, label: tuple[str, int], ratio: tuple[str, str], as_js
             else:
                 print(
                     f"{row['sensor']:<10} {row[key]:<{width}} {row['rays']:>7} {row['actors']:>6} "
-                    f"{row['ms_per_sweep']:>9.2f} {row[ratio_key]:>8.2f}",
+                    f"{row['ms_per_sweep']:>9.2f} {row[ratio_key]:>8.2f}" + "".join(f" {row[n]:>12}" for n in extra),
                     flush=True,
                 )
 
 
 def _cmd_bench(args: argparse.Namespace) -> None:
-    from .bench import run_bench, run_returns_bench, run_weather_bench
+    from .bench import run_bench, run_ego_body_bench, run_returns_bench, run_weather_bench
 
     names = [args.sensor] if args.sensor else known_presets()
     specs = [load_spec(name) for name in names]  # every name checked before any work starts
+    if args.ego_body:
+        runs = (run_ego_body_bench(spec, args.sweeps, args.actors, args.threads, args.seed) for spec in specs)
+        _print_cost_rows(runs, ("ego_body", 8), ("ratio_to_today", "x today"), args.json, ("masked", "body_cast_ms"))
+        return
     if args.returns:
         runs = (run_returns_bench(spec, args.sweeps, args.actors, args.threads, args.seed) for spec in specs)
         _print_cost_rows(runs, ("variant", 26), ("ratio_to_today", "x today"), args.json)
@@ -257,6 +265,11 @@ def _cmd_info(args: argparse.Namespace) -> None:
     if len(summary.points):
         p = summary.points
         print(f"points:    {p.mean():.0f} per sweep (min {p.min()}, max {p.max()})")
+    if len(summary.self_return):
+        f = 100 * summary.self_return
+        print(
+            f"ego body:  {spec.ego_body}, {f.mean():.2f} % of a sweep's pixels (min {f.min():.2f}, max {f.max():.2f})"
+        )
     print(f"{'class':<12}{'boxes':>8}{'per frame':>11}{'tracks':>8}")
     for c, boxes in summary.boxes.items():
         per = boxes / max(summary.frames, 1)
@@ -303,6 +316,11 @@ def _parser() -> argparse.ArgumentParser:
         default=None,
         metavar="KIND[:VALUE],...",
         help="time these weathers against clear in one run (e.g. fog:50,rain:25,snow:1) instead of raw Embree",
+    )
+    bench.add_argument(
+        "--ego-body",
+        action="store_true",
+        help="time the ego's body dropped and kept against today's sweep without it, with the fraction it masks",
     )
     bench.add_argument(
         "--returns",

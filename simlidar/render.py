@@ -183,8 +183,13 @@ def render_frame(frame: Frame, out: str | Path, colour: str = "class", roi: floa
     ax_l = fig.add_subplot(grid[2])
     labels = _class_rgb(sweep.label)
     labels[~valid] = 1.0
+    title = "per-point class"
+    if frame.self_return is not None:  # the pixels the ego's own body blocked: the ego's colour, paler if dropped
+        dropped = frame.self_return & ~valid
+        labels[dropped] = 0.5 + 0.5 * np.asarray(CLASS_COLOURS[Semantic.EGO])
+        title += f"; the ego's body blocks {100 * frame.self_return.mean():.1f} % of the pixels (pink)"
     ax_l.imshow(labels, aspect="auto", interpolation="nearest")
-    ax_l.set_title("per-point class", fontsize=9)
+    ax_l.set_title(title, fontsize=9)
     ax_l.set_xticks([0, w // 4, w // 2, 3 * w // 4, w - 1], ["back", "left", "front", "right", "back"])
     ax_l.set_yticks([])
 

@@ -7,7 +7,7 @@ frames is one car, not a hundred.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -39,8 +39,10 @@ class SizeSpread:
 
 @dataclass(frozen=True)
 class DatasetSummary:
-    """frames, sequences; points (F,) valid returns per sweep (empty unless asked for); per class the
-    boxes (label rows over all frames) and the tracks' sizes; per fine type the tracks' sizes."""
+    """frames, sequences; points (F,) valid returns per sweep (empty unless asked for); self_return (F,)
+    the fraction of each sweep's pixels the ego's body blocked (empty unless asked for and the sensor's
+    ego_body is on); per class the boxes (label rows over all frames) and the tracks' sizes; per fine
+    type the tracks' sizes."""
 
     frames: int
     sequences: int
@@ -48,6 +50,7 @@ class DatasetSummary:
     boxes: dict[Semantic, int]
     sizes: dict[Semantic, SizeSpread]
     type_sizes: dict[str, SizeSpread]
+    self_return: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
 
 def summarize(dataset: Dataset, points: bool = True) -> DatasetSummary:
@@ -55,11 +58,13 @@ def summarize(dataset: Dataset, points: bool = True) -> DatasetSummary:
     much faster to read)."""
     boxes = {c: 0 for c in ACTOR_CLASSES}
     first: dict[tuple[int, int], tuple[Semantic, str, np.ndarray]] = {}
-    counts = []
+    counts, masked = [], []
     for i in range(len(dataset)):
         frame = dataset[i] if points else dataset.labels(i)
         if points:
             counts.append(int(frame.sweep.valid.sum()))
+            if frame.self_return is not None:
+                masked.append(float(frame.self_return.mean()))
         for c in ACTOR_CLASSES:
             boxes[c] += int((frame.classes == c).sum())
         for k, track in enumerate(frame.track_ids.tolist()):
@@ -82,4 +87,5 @@ def summarize(dataset: Dataset, points: bool = True) -> DatasetSummary:
         boxes=boxes,
         sizes={c: spread(rows) for c, rows in by_class.items()},
         type_sizes={t: spread(rows) for t, rows in sorted(by_type.items())},
+        self_return=np.array(masked, np.float64),
     )

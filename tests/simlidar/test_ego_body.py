@@ -161,3 +161,12 @@ def test_the_switch_is_checked_and_recorded():
     data = {"name": "x", "columns": 4, "rotation_hz": 10.0, "min_range": 0.1, "max_range": 10.0, "elevation": [0.0]}
     with pytest.raises(SpecError, match=r"^mine.toml: sensor 'x': ego_body = 1 is invalid"):
         spec_from_dict({**data, "ego_body": 1}, "mine.toml")
+
+
+def test_bench_times_the_body_dropped_and_kept_against_the_sweep_without_it():
+    from simlidar.bench import run_ego_body_bench
+
+    rows = run_ego_body_bench(load_spec("hdl32e"), sweeps=2, actors=3, threads=1)
+    assert [r["ego_body"] for r in rows] == ["off", "drop", "keep"] and rows[0]["ratio_to_today"] == 1.0
+    assert rows[0]["masked"] == 0.0 and 0.05 < rows[1]["masked"] == rows[2]["masked"] < 0.2
+    assert all(r["ms_per_sweep"] > 0 for r in rows) and rows[1]["body_cast_ms"] > 0

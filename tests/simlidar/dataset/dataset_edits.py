@@ -52,6 +52,7 @@ def write_v1(src: Path, out: Path) -> Path:
                         npz.add(frame_member(slot, name), value)
             files[rel] = sha256_file(out / rel)
     manifest["version"] = 1
+    manifest["sensor"].pop("ego_body", None)  # 0.1 had no ego body (nor shards with its mask)
     manifest["files"] = dict(sorted(files.items()))
     (out / "manifest.json").write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
     return out
@@ -66,6 +67,7 @@ def write_v2(src: Path, out: Path) -> Path:
         rewrite_shard(out, shard.relative_to(out).as_posix(), lambda frames: [_keep(f, v2) for f in frames])
     manifest = json.loads((out / "manifest.json").read_text())
     manifest["version"] = 2
+    manifest["sensor"].pop("ego_body", None)  # v2 had no ego body (nor shards with its mask)
     (out / "manifest.json").write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
     return out
 

@@ -23,7 +23,8 @@ def test_every_shard_stores_what_the_schema_says_for_its_version(sensor_dataset)
     ds = dataset.open(sensor_dataset)
     h, w = ds.sensor.shape
     assert ds.version == dataset.FORMAT_VERSION == 3
-    specs = STORED_ARRAYS[3]
+    assert ds.has_self_return  # a preset's sensor: the ego's body on, its self-returns stored too
+    specs = STORED_ARRAYS[3] + schema.EGO_BODY
     shards = sorted(sensor_dataset.rglob("shard-*.blosc"))
     assert len(shards) == 4
     for path in shards:
@@ -48,7 +49,7 @@ def test_the_reader_gives_exactly_the_schema(sensor_dataset):
             assert a.check(arrays[a.name], h, w, n, s) is None, (i, a.name)
         frame = ds[i]
         assert [f.name for f in dataclasses.fields(Frame)] == [
-            "sweep", "ego_pose", "timestamp", "labels", "map", "sequence", "index_in_sequence"
+            "sweep", "ego_pose", "timestamp", "labels", "map", "sequence", "index_in_sequence", "self_return"
         ]  # fmt: skip
         assert isinstance(frame.labels, dataset.FrameLabels) and frame.labels.problems() == [] and len(frame) == n
         for a in schema.SWEEP:
@@ -110,13 +111,14 @@ def test_the_docs_table_lists_every_array_the_reader_gives():
 
 
 def _writer_frames(root: Path, rel: str) -> list[dict[str, np.ndarray]]:
-    """The frames of one shard as a writer takes them: what the reader gives plus the sensor's motion."""
+    """The frames of one shard as a writer takes them: what the reader gives (the self-returns mask of a
+    sensor with the ego's body on included) plus the sensor's motion."""
     ds = dataset.open(root)
     seq, shard = int(rel[4:8]), int(rel[-10:-6])
     with ShardReader(root / rel) as reader:
         motions = [reader.read(k, ["sensor_motion"])["sensor_motion"] for k in range(len(reader))]
     first = ds.sequence_frames(seq).start + shard * int(ds.manifest["frames_per_shard"])
-    return [ds.read(first + k, READ) | {"sensor_motion": m} for k, m in enumerate(motions)]
+    return [ds.read(first + k, ds.array_names) | {"sensor_motion": m} for k, m in enumerate(motions)]
 
 
 @pytest.mark.parametrize(
