@@ -262,14 +262,15 @@ def _cmd_info(args: argparse.Namespace) -> None:
     print(f"sensor:    {spec.name}, {spec.rows} x {spec.columns}, {spec.rotation_hz:g} Hz")
     seqs = ", ".join(str(n) for n in m["frames_written"])
     print(f"frames:    {summary.frames} in {summary.sequences} sequence(s) ({seqs}), every {m['frame_period']} s")
-    families = [(s["mixture"]["family"], n) for s, n in zip(m["sequences"], m["frames_written"], strict=True)
-                if "mixture" in s]  # fmt: skip
-    if families:  # a mixture's: how its frames spread over the families
-        counts = {f: [0, 0] for f in sorted({f for f, _ in families})}
-        for f, n in families:
-            counts[f][0] += 1
-            counts[f][1] += n
-        print("families:  " + ", ".join(f"{f} {k} seq / {n} frames" for f, (k, n) in counts.items()))
+    draws = [(s["mixture"], n) for s, n in zip(m["sequences"], m["frames_written"], strict=True) if "mixture" in s]
+    for label, of in (("families", lambda d: d["family"]), ("weather", lambda d: d.get("weather", {}).get("kind"))):
+        counts: dict[str, list[int]] = {}  # a mixture's: how its sequences and frames spread over what they drew
+        for drawn, n in draws:
+            if of(drawn) is not None:
+                k = counts.setdefault(of(drawn), [0, 0])
+                k[0], k[1] = k[0] + 1, k[1] + n
+        if counts:
+            print(f"{label + ':':<11}" + ", ".join(f"{v} {k} seq / {n} frames" for v, (k, n) in sorted(counts.items())))
     if len(summary.points):
         p = summary.points
         print(f"points:    {p.mean():.0f} per sweep (min {p.min()}, max {p.max()})")

@@ -146,7 +146,7 @@ def test_an_env_refuses_a_mixture(mixture):
         ClosedLoopWorld(mixture)
 
 
-def test_a_mixture_dataset_records_each_sequences_draw(tmp_path, world_cache):
+def test_a_mixture_dataset_records_each_sequences_draw(tmp_path, world_cache, capsys):
     """Two families (the tiny scenario and a copy on a different grid), drawn per sequence; the
     manifest says which, and `info` counts them."""
     other = tmp_path / "tiny-other.toml"
@@ -181,6 +181,16 @@ def test_a_mixture_dataset_records_each_sequences_draw(tmp_path, world_cache):
     for i in range(len(ds)):
         drops[ds[i].sequence] += int((ds[i].sweep.label == Semantic.WEATHER).sum())
     assert [drops[k] > 0 for k in range(len(records))] == rainy, drops
+    # `simlidar info` counts what the sequences drew
+    from simlidar.cli import main
+
+    assert main(["info", str(tmp_path / "ds")]) == 0
+    lines = {line.split(":")[0]: line for line in capsys.readouterr().out.splitlines()}
+    fams = Counter(r["family"] for r in records)
+    assert lines["families"] == "families:  " + ", ".join(
+        f"{f} {k} seq / {3 * k} frames" for f, k in sorted(fams.items())
+    )
+    assert f"rain {sum(rainy)} seq / {3 * sum(rainy)} frames" in lines["weather"]
     # a sequence's SUMO network is its family's: a 3 x 3 grid or a 2 x 3 one
     junctions = {}
     for i, r in enumerate(records):
