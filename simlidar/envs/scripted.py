@@ -16,6 +16,12 @@ Paths are laid out from the ego's route (``at_m`` along it) when the event fires
 - stopped-vehicle: stands still in the ego's lane at ``at_m``.
 - red-light-runner: crosses the route at ``at_m`` at right angles at ``speed_mps``, started so that
   it reaches the crossing point when the ego would at its speed when the event fired.
+- braking-lead: starts ``gap_m + 5`` m ahead of the ego (centre to centre: about ``gap_m`` between
+  the two cars) in its lane at the ego's speed, keeps to the route and, ``brake_after_s`` s later,
+  brakes at ``decel_mps2`` to a stop, where it stays.
+- oncoming-vehicle: drives in the lane one lane width to the left of the route at ``at_m``, along
+  the reverse of the route's heading there, timed like a red-light runner (plus ``delay_s``) to
+  pass ``at_m`` when the ego would; it drives on 40 m past.
 """
 
 from __future__ import annotations
@@ -25,7 +31,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..episode import CutIn, PedestrianCrossing, RedLightRunner, ScriptedEvent, StoppedVehicle
+from ..episode import (
+    BrakingLead,
+    CutIn,
+    OncomingVehicle,
+    PedestrianCrossing,
+    RedLightRunner,
+    ScriptedEvent,
+    StoppedVehicle,
+)
 from ..scenario import VType
 from ..traffic import TrafficState
 from ..traffic.classify import semantic_of_vclasses
@@ -41,17 +55,36 @@ _OCCLUDER_BACK_M = 7.0
 
 @dataclass(frozen=True)
 class ScriptedActor:
-    """An actor on polyline ``path`` at ``speed`` m/s from ``start_s`` s into the episode; gone at the path's end."""
+    """An actor on polyline ``path`` at ``speed`` m/s from ``start_s`` s into the episode; gone at the path's end.
+    With ``decel`` > 0 it brakes at ``decel`` m/s² from ``brake_s`` s after its start until it is at rest,
+    and stands there."""
 
     actor_id: str
     vtype: VType
     path: RoutePath
     speed: float
     start_s: float
+    brake_s: float = math.inf
+    decel: float = 0.0
+
+    def travelled(self, t: float) -> float:
+        """Metres along ``path`` at ``t`` (s into the episode; negative before the start)."""
+        dt = t - self.start_s
+        if dt <= self.brake_s or self.decel <= 0.0:
+            return self.speed * dt
+        braking = min(dt - self.brake_s, self.speed / self.decel)
+        return self.speed * self.brake_s + self.speed * braking - 0.5 * self.decel * braking**2
+
+    def speed_at(self, t: float) -> float:
+        """m/s at ``t``."""
+        dt = t - self.start_s
+        if dt <= self.brake_s or self.decel <= 0.0:
+            return self.speed
+        return max(self.speed - self.decel * (dt - self.brake_s), 0.0)
 
     def at(self, t: float) -> tuple[np.ndarray, float] | None:
         """(centre xy (2,), heading) at ``t``, or None before its start or after its path's end."""
-        travelled = self.speed * (t - self.start_s)
+        travelled = self.travelled(t)
         if travelled < -1e-9 or travelled > self.path.length + 1e-9:
             return None
         return self.path.point_at(travelled), self.path.heading_at(travelled)
@@ -108,7 +141,8 @@ class EventPlayer:
         xy = np.array([p[0] for _, p in rows])
         yaw = np.array([p[1] for _, p in rows])
         size = np.array([[a.vtype.length, a.vtype.width, a.vtype.height] for a, _ in rows])
-        speed = np.array([a.speed if a.speed > 1e-2 else 0.0 for a, _ in rows])
+        speed = np.array([a.speed_at(t) for a, _ in rows])
+        speed[speed <= 1e-2] = 0.0  # a standing actor creeps at 1 mm/s only to keep its heading
         vclass = np.array([a.vtype.vclass for a, _ in rows], dtype=str)
         return TrafficState(
             time=state.time,
@@ -149,5 +183,21 @@ class EventPlayer:
             eta = max(event.at_m - progress, 0.0) / max(ego_speed, 1.0)
             reach = max(p.speed_mps * eta, 5.0)
             ends = [_offset(route, event.at_m, sign * reach), _offset(route, event.at_m, -sign * _CROSS_M)]
+            return ScriptedActor(aid, self.vtypes[p.vtype], RoutePath.from_points(np.array(ends)), p.speed_mps, t)
+        if isinstance(p, BrakingLead):
+            s0 = progress + p.gap_m + 5.0
+            pts = [route.point_at(s) for s in np.arange(s0, route.length, 2.0)] + [route.point_at(route.length)]
+            if len(pts) < 2:  # the route ends within the gap: it stands at the route's end
+                path, speed = _standing(route.point_at(route.length), route.heading_at(route.length))
+                return ScriptedActor(aid, self.vtypes[p.vtype], path, speed, t)
+            path = RoutePath.from_points(np.array(pts))
+            return ScriptedActor(aid, self.vtypes[p.vtype], path, max(ego_speed, 1.0), t, p.brake_after_s, p.decel_mps2)
+        if isinstance(p, OncomingVehicle):
+            eta = max(event.at_m - progress, 0.0) / max(ego_speed, 1.0) + p.delay_s
+            reach = max(p.speed_mps * eta, 5.0)
+            yaw = route.heading_at(event.at_m)
+            along = np.array([math.cos(yaw), math.sin(yaw)])
+            mid = _offset(route, event.at_m, _LANE_WIDTH)
+            ends = [mid + reach * along, mid - _CROSS_M * along]
             return ScriptedActor(aid, self.vtypes[p.vtype], RoutePath.from_points(np.array(ends)), p.speed_mps, t)
         raise ValueError(f"unknown event kind {event.kind!r}")

@@ -31,8 +31,10 @@ from .distributions import Choice, Grid, Normal, Sweep, SweptParam, Uniform, Val
 from .draws import DrawnEvents, draw_events, grid_shape, grid_size, param_stream, swept_keys
 from .events import (
     EVENT_KINDS,
+    BrakingLead,
     CutIn,
     EventParams,
+    OncomingVehicle,
     PedestrianCrossing,
     RedLightRunner,
     ScriptedEvent,
@@ -62,6 +64,7 @@ __all__ = [
     "EVENT_KINDS",
     "OFF_ROUTE_TOLERANCE_M",
     "PENALTIES",
+    "BrakingLead",
     "Choice",
     "Criteria",
     "CriterionResult",
@@ -73,6 +76,7 @@ __all__ = [
     "Grid",
     "Infractions",
     "Normal",
+    "OncomingVehicle",
     "PedestrianCrossing",
     "RedLightRunner",
     "RouteCompletion",

@@ -19,8 +19,11 @@ from .distributions import SweptParam
 
 __all__ = [
     "EVENT_KINDS",
+    "UNPLACED_WHEN_TIMED",
+    "BrakingLead",
     "CutIn",
     "EventParams",
+    "OncomingVehicle",
     "PedestrianCrossing",
     "RedLightRunner",
     "ScriptedEvent",
@@ -30,8 +33,14 @@ __all__ = [
     "Trigger",
 ]
 
-ScriptedEventKind = Literal["cut-in", "pedestrian-crossing", "stopped-vehicle", "red-light-runner"]
-EVENT_KINDS: tuple[ScriptedEventKind, ...] = ("cut-in", "pedestrian-crossing", "stopped-vehicle", "red-light-runner")
+ScriptedEventKind = Literal[
+    "cut-in", "pedestrian-crossing", "stopped-vehicle", "red-light-runner", "braking-lead", "oncoming-vehicle"
+]
+EVENT_KINDS: tuple[ScriptedEventKind, ...] = (
+    "cut-in", "pedestrian-crossing", "stopped-vehicle", "red-light-runner", "braking-lead", "oncoming-vehicle"
+)  # fmt: skip
+# Kinds that, triggered by time, happen wherever the ego is then (no ``at_m``)
+UNPLACED_WHEN_TIMED: frozenset[ScriptedEventKind] = frozenset({"cut-in", "braking-lead"})
 Side = Literal["left", "right"]
 
 
@@ -93,13 +102,41 @@ class RedLightRunner:
     kind: Literal["red-light-runner"] = field(default="red-light-runner", init=False)
 
 
-EventParams = CutIn | PedestrianCrossing | StoppedVehicle | RedLightRunner
+@dataclass(frozen=True)
+class BrakingLead:
+    """A vehicle appears in the ego's lane ``gap_m`` ahead of the ego's front, at the ego's speed,
+    follows the route and, ``brake_after_s`` s later, brakes at ``decel_mps2`` to a stop."""
+
+    gap_m: float = 12.0
+    decel_mps2: float = 6.0
+    brake_after_s: float = 2.0
+    vtype: str = "car"
+
+    kind: Literal["braking-lead"] = field(default="braking-lead", init=False)
+
+
+@dataclass(frozen=True)
+class OncomingVehicle:
+    """A vehicle in the oncoming lane (one lane width to the left of the ego's) drives towards
+    the ego at ``speed_mps``, straight along the reverse of the route's heading at the event's
+    place, timed to pass it ``delay_s`` s after the ego would reach it at the ego's speed when
+    the event fired (negative: before)."""
+
+    speed_mps: float = 10.0
+    delay_s: float = 0.0
+    vtype: str = "car"
+
+    kind: Literal["oncoming-vehicle"] = field(default="oncoming-vehicle", init=False)
+
+
+EventParams = CutIn | PedestrianCrossing | StoppedVehicle | RedLightRunner | BrakingLead | OncomingVehicle
 
 
 @dataclass(frozen=True)
 class ScriptedEvent:
     """One scripted event. ``at_m`` (m along the ego's route from its start) is where it
-    happens; it is None only for a time-triggered cut-in, which happens wherever the ego is.
+    happens; it is None only for a time-triggered cut-in or braking lead, which happens wherever
+    the ego is.
     ``swept``: the parameters given as a distribution or a grid, in file order (empty once drawn);
     ``at_m``, ``trigger.value`` and ``params`` hold their nominal values meanwhile."""
 

@@ -25,7 +25,16 @@ from pathlib import Path
 from typing import Any
 
 from ..episode.criteria import Criteria, RouteCompletion
-from ..episode.events import CutIn, PedestrianCrossing, RedLightRunner, ScriptedEvent, StoppedVehicle, Trigger
+from ..episode.events import (
+    BrakingLead,
+    CutIn,
+    OncomingVehicle,
+    PedestrianCrossing,
+    RedLightRunner,
+    ScriptedEvent,
+    StoppedVehicle,
+    Trigger,
+)
 from .catalogue import (
     DEFAULT_SCENARIO,
     SUITE_PREFIX,
@@ -74,6 +83,7 @@ __all__ = [
     "FUTURE_HORIZON",
     "SUITE_PREFIX",
     "VEHICLE_TYPES",
+    "BrakingLead",
     "Criteria",
     "CutIn",
     "Demand",
@@ -87,6 +97,7 @@ __all__ = [
     "Mount",
     "Network",
     "NetworkFile",
+    "OncomingVehicle",
     "PedestrianCrossing",
     "RandomLayout",
     "RedLightRunner",

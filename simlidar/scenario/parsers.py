@@ -14,8 +14,11 @@ from ..episode.criteria import CRITERIA_KEYS, Criteria, RouteCompletion
 from ..episode.distributions import SweptParam, ValidRange
 from ..episode.events import (
     EVENT_KINDS,
+    UNPLACED_WHEN_TIMED,
+    BrakingLead,
     CutIn,
     EventParams,
+    OncomingVehicle,
     PedestrianCrossing,
     RedLightRunner,
     ScriptedEvent,
@@ -292,6 +295,8 @@ def _criteria(top: Table) -> Criteria:
 
 _NON_NEGATIVE = ValidRange(low=0.0)
 _POSITIVE = ValidRange(low=0.0, low_open=True)
+_ANY = ValidRange()
+_DECEL = ValidRange(low=0.0, high=10.0, low_open=True)  # m/s²: about 1 g is what tyres give
 
 
 def _trigger(t: Table, duration: float, swept: list[SweptParam]) -> Trigger:
@@ -344,12 +349,36 @@ def _red_light_runner(t: Table, swept: list[SweptParam]) -> RedLightRunner:
     )
 
 
+def _braking_lead(t: Table, swept: list[SweptParam]) -> BrakingLead:
+    d = BrakingLead()
+    decel = swept_number(t, "decel_mps2", d.decel_mps2, _DECEL, swept)
+    if not _DECEL.contains(decel):  # a plain number is checked against the minimum only
+        raise t.fail("decel_mps2", f"a deceleration {_DECEL.describe()} m/s²", decel)
+    return BrakingLead(
+        gap_m=swept_number(t, "gap_m", d.gap_m, _POSITIVE, swept),
+        decel_mps2=decel,
+        brake_after_s=swept_number(t, "brake_after_s", d.brake_after_s, _NON_NEGATIVE, swept),
+        vtype=t.string("vtype", d.vtype, choices=VEHICLE_TYPES),
+    )
+
+
+def _oncoming_vehicle(t: Table, swept: list[SweptParam]) -> OncomingVehicle:
+    d = OncomingVehicle()
+    return OncomingVehicle(
+        speed_mps=swept_number(t, "speed_mps", d.speed_mps, _POSITIVE, swept),
+        delay_s=swept_number(t, "delay_s", d.delay_s, _ANY, swept),
+        vtype=t.string("vtype", d.vtype, choices=VEHICLE_TYPES),
+    )
+
+
 # Each kind's parameters: their reader and their keys. The defaults are the dataclasses' own.
 _EVENT_PARAMS: Mapping[str, tuple[Callable[[Table, list[SweptParam]], EventParams], frozenset[str]]] = {
     "cut-in": (_cut_in, frozenset({"gap_m", "speed_mps", "side", "vtype"})),
     "pedestrian-crossing": (_pedestrian_crossing, frozenset({"offset_m", "speed_mps", "occluder", "side"})),
     "stopped-vehicle": (_stopped_vehicle, frozenset({"vtype"})),
     "red-light-runner": (_red_light_runner, frozenset({"speed_mps", "vtype", "side"})),
+    "braking-lead": (_braking_lead, frozenset({"gap_m", "decel_mps2", "brake_after_s", "vtype"})),
+    "oncoming-vehicle": (_oncoming_vehicle, frozenset({"speed_mps", "delay_s", "vtype"})),
 }
 
 
@@ -359,8 +388,8 @@ def _event(t: Table, duration: float) -> ScriptedEvent:
     t.finish({"kind", "trigger", "at_m"} | keys)
     swept: list[SweptParam] = []
     trigger = _trigger(Table(t.required("trigger"), t.where, t.key("trigger")), duration, swept)
-    # A time-triggered cut-in happens wherever the ego is; every other event has a place.
-    placed = kind != "cut-in" or trigger.kind == "distance"
+    # A time-triggered cut-in or braking lead happens wherever the ego is; every other event has a place.
+    placed = kind not in UNPLACED_WHEN_TIMED or trigger.kind == "distance"
     at_m = swept_number(t, "at_m", None, _NON_NEGATIVE, swept) if t.has("at_m") else None
     if placed and at_m is None:
         raise ScenarioError(
@@ -369,7 +398,7 @@ def _event(t: Table, duration: float) -> ScriptedEvent:
         )
     if not placed and at_m is not None:
         raise t.fail(
-            "at_m", "no place for a cut-in triggered by time (it happens gap_m ahead of the ego, wherever it is)", at_m
+            "at_m", f"no place for a {kind} triggered by time (it happens gap_m ahead of the ego, wherever it is)", at_m
         )
     params = reader(t, swept)
     order = list(t.data)  # the grid's order is the file's: a swept key's place among the event's keys
