@@ -48,6 +48,29 @@ def test_the_oracle_planner_passes_every_suite_scenario_on_other_seeds(name):
         assert r.passed, (r.seed, r.end, {k: v.worst for k, v in r.verdicts.items() if not v.passed})
 
 
+# The six scenarios of issue 18 §3 and what the careless policy does on seed 0 (its 20-seed figures are
+# in BENCHMARKS.md): runs into the car, the pedestrian or the oncoming car, or strikes the corner kerb
+# of a turn it takes at the speed limit
+CARELESS_ENDS = {
+    "suite/braking-lead": "collision",
+    "suite/unprotected-left-turn": "collision",
+    "suite/zebra-crossing": "collision",
+    "suite/obstacle-oncoming": "collision",
+    "suite/right-turn-pedestrian": "off_road",
+    "suite/pull-out": "collision",
+}
+
+
+def test_the_suite_lists_the_twelve_scenarios():
+    assert len(suite_scenarios()) == 12 and set(CARELESS_ENDS) <= set(suite_scenarios())
+
+
+@pytest.mark.parametrize("name", sorted(CARELESS_ENDS))
+def test_the_careless_policy_fails_the_new_scenarios(name):
+    (r,) = run_scenario(load(name), make_policy("constant-speed"), 1, 0, keep_frames=False)
+    assert not r.passed and r.end == CARELESS_ENDS[name] and not r.verdicts["no_collision"].passed
+
+
 def test_closed_loop_writes_the_report_schema_and_a_failure_animation(tmp_path, capsys):
     out = tmp_path / "cl"
     assert main(["closed-loop", "suite/stopped-vehicle", "--policy", "constant-speed", "--out", str(out)]) == 0
