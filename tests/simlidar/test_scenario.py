@@ -389,8 +389,8 @@ EVENT = '[[events]]\nkind = "stopped-vehicle"\ntrigger = { time_s = 2.0 }\nat_m 
         ("events = [1]\n", "events[0]: expected a table, got 1"),
         (
             EVENT.replace("stopped-vehicle", "meteor"),
-            "events[0].kind: expected one of 'cut-in', 'pedestrian-crossing', 'red-light-runner', "
-            "'stopped-vehicle', got 'meteor'",
+            "events[0].kind: expected one of 'braking-lead', 'cut-in', 'oncoming-vehicle', 'pedestrian-crossing', "
+            "'red-light-runner', 'stopped-vehicle', got 'meteor'",
         ),
         (EVENT.replace('kind = "stopped-vehicle"\n', ""), "missing required key 'events[0].kind'"),
         (
