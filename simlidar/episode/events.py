@@ -117,10 +117,10 @@ class BrakingLead:
 
 @dataclass(frozen=True)
 class OncomingVehicle:
-    """A vehicle in the oncoming lane (one lane width to the left of the ego's) drives towards
-    the ego at ``speed_mps``, straight along the reverse of the route's heading at the event's
-    place, timed to pass it ``delay_s`` s after the ego would reach it at the ego's speed when
-    the event fired (negative: before)."""
+    """A vehicle in the oncoming lane (one lane width to the left of the ego's: right-hand traffic,
+    as the generated networks drive) drives towards the ego at ``speed_mps``, straight along the
+    reverse of the route's heading at the event's place, timed to pass it ``delay_s`` s after the
+    ego would reach it at the ego's speed when the event fired (negative: before)."""
 
     speed_mps: float = 10.0
     delay_s: float = 0.0
