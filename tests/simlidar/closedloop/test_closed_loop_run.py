@@ -71,6 +71,12 @@ def test_the_careless_policy_fails_the_new_scenarios(name):
     assert not r.passed and r.end == CARELESS_ENDS[name] and not r.verdicts["no_collision"].passed
 
 
+def test_rolling_straight_on_fails_a_turn_scenario_by_leaving_the_route():
+    # idle covers the right turn's route_completion distance before the turn, hits no one, stays on the road
+    (r,) = run_scenario(load("suite/right-turn-pedestrian"), make_policy("idle"), 1, 0, keep_frames=False)
+    assert [k for k, v in r.verdicts.items() if not v.passed] == ["max_off_route_m"]
+
+
 def test_closed_loop_writes_the_report_schema_and_a_failure_animation(tmp_path, capsys):
     out = tmp_path / "cl"
     assert main(["closed-loop", "suite/stopped-vehicle", "--policy", "constant-speed", "--out", str(out)]) == 0
