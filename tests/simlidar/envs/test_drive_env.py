@@ -17,10 +17,10 @@ from simlidar.scenario import load as load_scenario
     [pytest.param(i, marks=pytest.mark.xdist_group(f"env:{s}")) for i, s in sorted(env_ids().items())],
 )
 def test_check_env_passes_for_every_registered_id(env_id):
-    # The checker resets 13 times; a long warm-up (large-area's 20 s of 750 road users is 26 s of SUMO
-    # steps in all, arterial's and highway's are 30 s and 20 s) is not what it checks: a 4 s one here.
-    long_warmup = load_scenario(env_ids()[env_id], check_network=False).warmup > 10.0
-    more = {"warmup_s": 4.0} if long_warmup else {}
+    # The checker resets 13 times; the warm-up (large-area's 20 s of 750 road users is 26 s of SUMO steps
+    # in all; urban-grid's 10 s, 13 s) is not what it checks: at most 2 s here.
+    long_warmup = load_scenario(env_ids()[env_id], check_network=False).warmup > 2.0
+    more = {"warmup_s": 2.0} if long_warmup else {}
     env = gym.make(env_id, render_mode="rgb_array", oracle_objects=True, oracle_points=True, points=True, **more)
     try:
         check_env(env.unwrapped)
