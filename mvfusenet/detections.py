@@ -13,8 +13,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from simlidar.classes import Semantic
+from simlidar.schema import FUTURE_STEPS
 
-__all__ = ["BEV_BOX_DIM", "DETECTION_SEMANTICS", "FrameDetections", "GroundTruth", "ground_truth_mask"]
+__all__ = ["BEV_BOX_DIM", "DETECTION_SEMANTICS", "FrameDetections", "GroundTruth", "ground_truth_mask", "per_actor"]
 
 BEV_BOX_DIM = 5
 # The detection classes (mvfusenet.config.DETECTION_CLASSES, repeated here without importing the config).
@@ -103,6 +104,16 @@ class FrameDetections:
         )
 
 
+def per_actor(values, n: int, *tail: int, dtype=np.float64, steps: int = FUTURE_STEPS) -> np.ndarray:
+    """Per-actor waypoint rows as (n, T, *tail): T read from the array. A frame without actors has
+    nothing to infer T from (``reshape(0, -1)`` is an error): its own T if it is (0, T, *tail), else
+    ``steps``."""
+    a = np.asarray(values, dtype=dtype)
+    if n == 0 and a.size == 0:
+        return a.reshape(0, a.shape[1] if a.ndim == 2 + len(tail) else steps, *tail)
+    return a.reshape(n, -1, *tail)
+
+
 @dataclass(frozen=True)
 class GroundTruth:
     """The actors a frame is evaluated against (those that are also training targets).
@@ -159,8 +170,8 @@ class GroundTruth:
         boxes = np.asarray(boxes, dtype=np.float64).reshape(-1, 7)
         n = len(boxes)
         keep = ground_truth_mask(boxes, classes, num_points, roi_m, min_points)
-        future = np.asarray(future, dtype=np.float64).reshape(n, -1, 2)
-        valid = np.asarray(future_valid, dtype=bool).reshape(n, -1) & np.all(np.isfinite(future), axis=-1)
+        future = per_actor(future, n, 2)
+        valid = per_actor(future_valid, n, dtype=bool) & np.all(np.isfinite(future), axis=-1)
         return cls(
             boxes=boxes[keep][:, [0, 1, 3, 4, 6]],
             classes=np.asarray(classes).reshape(n)[keep].astype(np.uint8),

@@ -31,7 +31,7 @@ from simlidar.errors import InputError
 from simlidar.geometry import invert, transform_points
 
 from ..config import BOX_PARAMS, DETECTION_CLASSES, MVFuseNetConfig
-from ..detections import GroundTruth, ground_truth_mask
+from ..detections import GroundTruth, ground_truth_mask, per_actor
 from ..grids import bev_cell_centres, bev_cells
 from ..projection import points_to_rv
 from .augment import augment_frames
@@ -124,8 +124,8 @@ def make_targets(frame: FrameLike, config: MVFuseNetConfig) -> tuple[torch.Tenso
     boxes = np.asarray(frame.boxes, dtype=np.float64).reshape(-1, 7)
     count = len(boxes)
     classes = np.asarray(frame.classes).reshape(count)
-    future = np.asarray(frame.future, dtype=np.float64).reshape(count, -1, 2)
-    future_valid = np.asarray(frame.future_valid, dtype=bool).reshape(count, -1)
+    future = per_actor(frame.future, count, 2, steps=horizon)
+    future_valid = per_actor(frame.future_valid, count, dtype=bool, steps=horizon)
     if future.shape[1] != horizon or future_valid.shape[1] != horizon:
         raise InputError(f"frames carry {future.shape[1]} future waypoints, the config forecasts {horizon}")
     if not np.all(np.isfinite(boxes)):

@@ -185,3 +185,15 @@ def test_gaussian_radius_and_heatmap_hand_case():
     np.testing.assert_allclose(patch, want, rtol=1e-6)
     assert heatmap.sum() == pytest.approx(want.sum(), rel=1e-6)
     assert obj.box.shape == (1, 8) and obj.box[0, 6] == -1.0 and obj.box[0, 7] == pytest.approx(math.log(1.5))
+
+
+def test_a_frame_without_actors_builds(scene_frames, elevation):
+    """A quiet street: every label array of the reference frame empty, its (0, T, 2) futures keep T
+    (a mixture's light-traffic town had such a frame; reshape(0, -1, 2) cannot infer T)."""
+    ref = scene_frames[-1]
+    nobody = {name: np.asarray(getattr(ref.labels, name))[:0] for name in LABEL_NAMES}
+    frames = [*scene_frames[:-1], _with(ref, **nobody)]
+    sample = build_sample(frames, elevation, TINY)
+    assert len(sample.objects) == 0 and sample.heatmap.sum() == 0
+    _, _, gt = make_targets(frames[-1], TINY)
+    assert gt.future.shape == (0, TINY.trajectory.horizon, 2) and gt.future_valid.shape == (0, TINY.trajectory.horizon)
