@@ -1,13 +1,12 @@
 #!/usr/bin/env bash
-# The main job, from a fresh machine: set up .venv, generate a training split and a validation split
-# (other seeds) of the `mixture` scenario (every 100-frame sequence draws its town, traffic, speed
-# limits, buildings and weather from its seed), train MVFuseNet's `small` config for a fixed number
-# of steps, evaluate it on the validation split and write the report.
+# The main job on the embedded default scenario (urban-grid), from a fresh machine: set up .venv,
+# generate a training split and a validation split (other seeds), train MVFuseNet's `small` config for
+# a fixed number of steps, evaluate it on the validation split and write the report.
 #
 #   bash tools/quickstart.sh
 #   OUT=out/mine STEPS=2000 TRAIN_FRAMES=2400 bash tools/quickstart.sh
 #   OUT=out/mine MINUTES=30 bash tools/quickstart.sh      # a time budget instead of STEPS
-#   OUT=out/grid SCENARIO=urban-grid bash tools/quickstart.sh   # one scenario instead of the mixture
+#   OUT=out/mix SCENARIO=mixture TRAIN_SEQUENCE=100 VAL_FRAMES=300 bash tools/quickstart.sh   # the mixture
 #
 # A step budget trains the same model on any machine as fast or as slow (data, order, augmentation and
 # initialisation are functions of the seed and the step), so the figures it prints reproduce; a time
@@ -18,16 +17,17 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
 OUT=${OUT:-out/quickstart}
-SCENARIO=${SCENARIO:-mixture}
+SCENARIO=${SCENARIO:-urban-grid}
 STEPS=${STEPS:-340}  # about 9 minutes on 2 CPU cores
 MINUTES=${MINUTES:-}
 TRAIN_FRAMES=${TRAIN_FRAMES:-800}
-VAL_FRAMES=${VAL_FRAMES:-300}
+VAL_FRAMES=${VAL_FRAMES:-200}
+TRAIN_SEQUENCE=${TRAIN_SEQUENCE:-200}  # frames per training sequence (validation: 100)
 PRECISION=${PRECISION:-}
 bin=.venv/bin
 
 # Training and validation come from different seeds: other traffic, other pedestrians, other places.
-$bin/simlidar generate "$SCENARIO" --out "$OUT/train" --frames "$TRAIN_FRAMES" --frames-per-sequence 100 --seed 1 --workers 2
+$bin/simlidar generate "$SCENARIO" --out "$OUT/train" --frames "$TRAIN_FRAMES" --frames-per-sequence "$TRAIN_SEQUENCE" --seed 1 --workers 2
 $bin/simlidar generate "$SCENARIO" --out "$OUT/val" --frames "$VAL_FRAMES" --frames-per-sequence 100 --seed 1001 --workers 2
 
 resume=()
