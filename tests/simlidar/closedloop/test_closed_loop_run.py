@@ -40,10 +40,16 @@ def test_careless_policies_fail_and_the_oracle_planner_passes_the_easy_scenario(
 ORACLE_SEEDS = (3, 12)
 
 
+# The six scenarios of issue 18 §3 were made with the 20-seed benchmark in hand (BENCHMARKS.md: 20 of 20
+# each); here one of those seeds each, to keep the suite's time.
+NEW_SCENARIO_SEEDS = (3,)
+
+
 @pytest.mark.parametrize("name", suite_scenarios())
 def test_the_oracle_planner_passes_every_suite_scenario_on_other_seeds(name):
     scenario, planner = load(name), make_policy("planner")
-    results = [r for seed in ORACLE_SEEDS for r in run_scenario(scenario, planner, 1, seed, keep_frames=False)]
+    seeds = NEW_SCENARIO_SEEDS if name in CARELESS_ENDS else ORACLE_SEEDS
+    results = [r for seed in seeds for r in run_scenario(scenario, planner, 1, seed, keep_frames=False)]
     for r in results:
         assert r.passed, (r.seed, r.end, {k: v.worst for k, v in r.verdicts.items() if not v.passed})
 

@@ -9,12 +9,20 @@ import simlidar.envs
 from simlidar.envs import DriveEnv, MetaAction, env_ids, make_vector_env
 from simlidar.scenario import load as load_scenario
 
+# Every scenario's continuous id, and the meta-action ids of the default and of one suite scenario: a
+# meta id differs from its continuous one only in the action space, which those two check (40 ids of
+# 13 resets each were a fifth of the suite's time). A scenario's ids share an xdist group: one worker
+# checks both, the second reusing the network, world and map the first built (kept per process).
+_CHECKED_META = {"urban-grid", "suite/cut-in"}
 
-# A scenario's two ids (continuous and meta actions) in one xdist group: one worker checks both, and the
-# second reuses the network, static world and map the first built (simlidar.envs.world keeps them per process).
+
 @pytest.mark.parametrize(
     "env_id",
-    [pytest.param(i, marks=pytest.mark.xdist_group(f"env:{s}")) for i, s in sorted(env_ids().items())],
+    [
+        pytest.param(i, marks=pytest.mark.xdist_group(f"env:{s}"))
+        for i, s in sorted(env_ids().items())
+        if not i.endswith("Meta-v0") or s in _CHECKED_META
+    ],
 )
 def test_check_env_passes_for_every_registered_id(env_id):
     # The checker resets 13 times; the warm-up (large-area's 20 s of 750 road users is 26 s of SUMO steps
