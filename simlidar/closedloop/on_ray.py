@@ -15,10 +15,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..distributed import import_ray, ray_session
-from ..envs import DriveEnv
 from ..policies import make_policy
 from ..scenario import Scenario
-from .runner import EpisodeResult, episode_scenario, run_episode
+from .runner import EpisodeResult, episode_env, episode_scenario, run_episode
 
 __all__ = ["PolicySpec", "run_scenario_on_ray"]
 
@@ -36,8 +35,7 @@ def _episode(scenario: Scenario, policy: PolicySpec, seed: int, point: int, keep
     """Episode ``point`` of ``scenario``, with seed ``seed`` (as :func:`~.runner.run_scenario` plays it)."""
     episode, params = episode_scenario(scenario, seed, point)
     made = make_policy(policy.name, policy.checkpoint, policy.device)
-    options = {"oracle_objects": True, **getattr(made, "env_options", {})}
-    env = DriveEnv(episode, render_mode="rgb_array", **options)
+    env = episode_env(episode, made)
     try:
         return run_episode(env, made, seed, keep_frames, params)
     finally:

@@ -16,7 +16,15 @@ from ..episode import CriterionResult, DrivingScore, EpisodeTrace, draw_events, 
 from ..policies import Mission
 from ..scenario import GeneratedNetwork, Scenario
 
-__all__ = ["EpisodeResult", "episode_scenario", "mission_of", "route_to_complete", "run_episode", "run_scenario"]
+__all__ = [
+    "EpisodeResult",
+    "episode_env",
+    "episode_scenario",
+    "mission_of",
+    "route_to_complete",
+    "run_episode",
+    "run_scenario",
+]
 
 FRAME_EVERY = 2  # steps between the BEV frames kept for a failure's animation
 FRAMES_KEPT = 40  # the last 8 s of a failed episode
@@ -143,6 +151,13 @@ def run_episode(
     return EpisodeResult(scenario.name, seed, end, trace, verdicts, kept, score, dict(params or {}))
 
 
+def episode_env(episode: Scenario, policy, **env_kwargs) -> DriveEnv:
+    """The env an episode of ``episode`` runs in: ground-truth objects on (the criteria read them), plus
+    what the policy asks of the observation (``policy.env_options``: a model needs the points)."""
+    options = {"oracle_objects": True, **getattr(policy, "env_options", {}), **env_kwargs}
+    return DriveEnv(episode, render_mode="rgb_array", **options)
+
+
 def run_scenario(
     scenario: Scenario, policy, episodes: int, seed: int, *, keep_frames: bool = True, **env_kwargs
 ) -> list[EpisodeResult]:
@@ -150,8 +165,6 @@ def run_scenario(
     its swept parameters drawn from that seed (:func:`episode_scenario`). A scenario with nothing
     swept runs in one env; a swept one in an env per episode (the network, world and map are made
     once per process all the same: some 0.05 s an episode)."""
-    # a policy may ask for more of the observation (a model needs the points): ``policy.env_options``
-    options = {"oracle_objects": True, **getattr(policy, "env_options", {}), **env_kwargs}
     env, playing, results = None, None, []
     try:
         for k in range(episodes):
@@ -159,7 +172,7 @@ def run_scenario(
             if episode is not playing:  # libsumo runs one episode per process: the last env goes first
                 if env is not None:
                     env.close()
-                env, playing = DriveEnv(episode, render_mode="rgb_array", **options), episode
+                env, playing = episode_env(episode, policy, **env_kwargs), episode
             results.append(run_episode(env, policy, seed + k, keep_frames, params))
         return results
     finally:

@@ -35,9 +35,7 @@ from typing import Any
 
 from .catalogue import scenario_file
 from .network import check_scenario_network
-from .parsers import LANE_WIDTHS_M, SensorCheck, scenario_from_mapping
-from .parsers import _sensor as sensor_choice  # the [sensor] and [weather] tables read as in any scenario
-from .parsers import _weather as weather_choice
+from .parsers import LANE_WIDTHS_M, SensorCheck, scenario_from_mapping, sensor_choice, weather_choice
 from .records import Mixture, MixtureFamily, Scenario, ScenarioError
 from .table import Table, read_toml
 

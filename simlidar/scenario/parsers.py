@@ -234,7 +234,8 @@ def _ego(top: Table) -> Ego:
     return Ego(vtype=vtype, route=edges, id=ego_id)
 
 
-def _sensor(top: Table, base: Path, known: SensorCheck | None) -> SensorChoice:
+def sensor_choice(top: Table, base: Path, known: SensorCheck | None) -> SensorChoice:
+    """The ``[sensor]`` table (a scenario's or a mixture's)."""
     t = top.table("sensor")
     preset = t.string("preset", "hdl32e")
     if preset.endswith(".toml") or "/" in preset:
@@ -264,7 +265,8 @@ def _sumo(top: Table) -> SumoOptions:
     return out
 
 
-def _weather(top: Table) -> Weather:
+def weather_choice(top: Table) -> Weather:
+    """The ``[weather]`` table (a scenario's or a mixture's; clear when absent)."""
     t = top.table("weather")
     kind = t.string("kind", "clear", choices=WEATHER_KINDS)
     # each kind takes its one value; a key another kind takes is an error (unread keys are reported)
@@ -506,13 +508,13 @@ def scenario_from_mapping(
         network=_network(top, base),
         traffic=_traffic(top, base),
         ego=_ego(top),
-        sensor=_sensor(top, base, known_sensors),
+        sensor=sensor_choice(top, base, known_sensors),
         sumo=_sumo(top),
         vtypes=vtypes,
         fleet=fleet,
         criteria=_criteria(top),
         events=_events(top, duration),
-        weather=_weather(top),
+        weather=weather_choice(top),
         world=world_style(top),
         source=source,
     )
