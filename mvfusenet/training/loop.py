@@ -436,6 +436,10 @@ def train(options: TrainOptions) -> TrainSummary:
         torch.set_num_threads(options.threads)
     dist = Distributed.from_env(options.device)
     try:
-        return _Trainer(options, dist).run()
+        summary = _Trainer(options, dist).run()
+        # Every rank leaves together: a rank that tore its process group down while rank 0 still wrote
+        # last.pt was seen to abort at exit (gloo's threads, "terminate called without an active exception").
+        dist.barrier()
+        return summary
     finally:
         dist.close()
