@@ -3,7 +3,9 @@ and the traffic signals whose stop lines are in the ROI.
 
 A sequence's traffic states arrive every 0.1 s. :class:`StateWindow` keeps the ones a frame
 needs (0.5 s back, 3 s ahead) with every actor's track id, and :func:`frame_labels` turns the
-window around one frame into that frame's labels, all in the sensor frame at the sweep's end.
+window around one frame into that frame's labels, all in the label frame at the sweep's end: the
+sensor's level frame (its origin and heading, z up; the sensor frame itself for a level mount,
+docs/conventions.md).
 """
 
 from __future__ import annotations
@@ -111,7 +113,7 @@ class StateWindow:
 def frame_labels(
     window: StateWindow,
     step: int,
-    sensor_pose: np.ndarray,
+    label_pose: np.ndarray,
     roi: float,
     sizes: np.ndarray,
     instance: np.ndarray,
@@ -119,9 +121,10 @@ def frame_labels(
 ) -> FrameLabels:
     """Labels of the frame at step ``step`` (the schema's FrameLabels, in its dtypes).
 
-    sensor_pose: (4, 4) sensor -> world at the frame's time.
+    label_pose:  (4, 4) label frame -> world at the frame's time (the sensor -> world pose times
+                 ``inv(spec.level)``; the sensor pose itself for a level mount). Boxes stay upright in it.
     roi:         side of the square region of interest, centred on the sensor, axis-aligned in
-                 the sensor frame; actors whose box centre lies in it are labelled, and signalised
+                 the label frame; actors whose box centre lies in it are labelled, and signalised
                  links whose stop line lies in it.
     sizes:       (N, 3) the label box size of each of the step's actors (the size of the mesh the
                  LiDAR saw, which can differ from SUMO's by rounding).
@@ -134,7 +137,7 @@ def frame_labels(
         raise ValueError(f"step {step} is not in the state window")
     fine = fine_types or {}
     state = entry.state
-    to_sensor = invert(sensor_pose)
+    to_sensor = invert(label_pose)
     centres = transform_points(to_sensor, state.center)
     half = roi / 2.0
     keep = np.flatnonzero((np.abs(centres[:, 0]) <= half) & (np.abs(centres[:, 1]) <= half))
@@ -165,7 +168,7 @@ def frame_labels(
     stops = transform_points(to_sensor, links.stop).reshape(-1, 3)
     lit = np.flatnonzero((np.abs(stops[:, 0]) <= half) & (np.abs(stops[:, 1]) <= half))
     heading = np.stack([np.cos(links.heading[lit]), np.sin(links.heading[lit]), np.zeros(len(lit))], axis=1)
-    heading = heading @ to_sensor[:3, :3].T  # the lane's direction in the sensor's axes
+    heading = heading @ to_sensor[:3, :3].T  # the lane's direction in the label frame's axes
     return FrameLabels(
         boxes=boxes,
         classes=state.semantic[keep].astype(np.uint8),

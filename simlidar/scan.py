@@ -201,8 +201,10 @@ class Scanner:
         if self.window.get(step + round(FUTURE_HORIZON / FRAME_PERIOD)) is None:
             raise ValueError(f"step {step}: its future is not pushed yet")
         sweep, motion, self_return = self.scan(step)
+        # Boxes are labelled upright in the sensor's level frame (docs/conventions.md); the points stay as fired.
+        label_pose = sweep.pose @ invert(self.spec.level) if self.spec.tilted else sweep.pose
         labels = frame_labels(
-            self.window, step, sweep.pose, self.roi, self._steps[step].size, sweep.instance, self.fine_types
+            self.window, step, label_pose, self.roi, self._steps[step].size, sweep.instance, self.fine_types
         )
         # the schema's frame arrays (simlidar.schema): the frame's own, the sweep's, the labels'
         arrays = {"timestamp": np.float64(sweep.timestamp), "ego_pose": sweep.pose, "sensor_motion": motion}

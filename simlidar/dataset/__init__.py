@@ -2,7 +2,8 @@
 
 ds = simlidar.dataset.open("out/")      # a Sequence of Frame
 frame = ds[0]
-frame.sweep.xyz, frame.boxes, frame.future, frame.map.rasterize(frame.ego_pose, 100.0, 0.25)
+frame.sweep.xyz, frame.boxes, frame.future, frame.map.rasterize(frame.label_pose, 100.0, 0.25)
+frame.level_xyz                         # the points in the boxes' frame (docs/conventions.md)
 
 The frame schema (simlidar.schema) and the signal-state codes (simlidar.signal_states) are re-exported
 here: what reads datasets (mvfusenet) takes them from simlidar.dataset alone.
@@ -23,6 +24,7 @@ from ..schema import (
 )
 from ..signal_states import STOP_LINE_WIDTH_M, SignalState, stop_level, stop_line_segments
 from .format import FORMAT_VERSION, FRAME_ARRAYS
+from .level import label_pose, level_points
 from .reader import Dataset, DatasetError, Frame
 from .validate import Problem, validate
 
@@ -43,6 +45,8 @@ __all__ = [
     "LabelAccess",
     "Problem",
     "SignalState",
+    "label_pose",
+    "level_points",
     "open",
     "spec",
     "stop_level",

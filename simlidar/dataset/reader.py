@@ -8,7 +8,7 @@ from __future__ import annotations
 import json
 import os
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 from pathlib import Path
 
@@ -34,6 +34,7 @@ from ..sensor import LidarSpec
 from ..sensor.weather import Weather
 from ..sweep import SECOND_RETURN_FIELDS, SecondReturn, Sweep, firing_fractions
 from .format import FORMAT_NAME, MANIFEST, READABLE_VERSIONS, frame_member, sequence_dir, shard_name
+from .level import label_pose, level_points
 from .points import beam_geometry, decode_points
 from .shardfile import ShardReader
 
@@ -101,7 +102,9 @@ class DatasetError(InputError):
 
 @dataclass(frozen=True, eq=False)
 class Frame(LabelAccess):
-    """One labelled frame. Everything is in the sensor frame at the sweep's end (``ego_pose``).
+    """One labelled frame at the sweep's end. The sweep is in the sensor frame (``ego_pose``); the labels
+    are in the label frame (``label_pose``): the sensor's level frame, which is the sensor frame itself
+    unless the sensor is mounted off level (docs/conventions.md). ``level_xyz`` gives the points there.
 
     sweep:        the range image and its per-point ground truth (a simlidar.sweep.Sweep, as the
                   engine made it; ``sweep.time`` is recomputed from the timestamp). None in the
@@ -115,6 +118,8 @@ class Frame(LabelAccess):
     sequence:     index of the frame's sequence; index_in_sequence: its place there.
     self_return:  (H, W) bool, the pixels the ego's own body blocked (docs/lidar.md), where the sensor's
                   ``ego_body`` was on; None otherwise (and in the frames ``Dataset.labels`` gives).
+    level:        (4, 4) float64 level <- sensor, the mount's roll and pitch (``LidarSpec.level``; the
+                  identity for a level mount, and for every dataset from before tilted mounts).
     """
 
     sweep: Sweep | None
@@ -125,6 +130,21 @@ class Frame(LabelAccess):
     sequence: int
     index_in_sequence: int
     self_return: np.ndarray | None = None
+    level: np.ndarray = field(default_factory=lambda: np.eye(4))
+
+    @property
+    def label_pose(self) -> np.ndarray:
+        """(4, 4) float64 label frame -> world: where boxes, trajectories and velocities are
+        (``ego_pose`` itself for a level mount)."""
+        return label_pose(self.ego_pose, self.level)
+
+    @property
+    def level_xyz(self) -> np.ndarray:
+        """(H, W, 3) float32 the sweep's points in the label frame, where they fall inside their boxes
+        (``sweep.xyz`` itself for a level mount)."""
+        if self.sweep is None:
+            raise ValueError("a frame from Dataset.labels has no sweep")
+        return level_points(self.sweep.xyz, self.level)
 
 
 @dataclass(frozen=True)
@@ -156,6 +176,8 @@ class Dataset(Sequence[Frame]):
             known = " and ".join(f"v{v}" for v in READABLE_VERSIONS)
             raise DatasetError(f"{manifest_path}: format version {self.version!r}; this simlidar reads {known}")
         self.sensor = LidarSpec(**self.manifest["sensor"])
+        self.level = self.sensor.level  # level <- sensor: the labels' frame (identity for a level mount)
+        self.level.setflags(write=False)
         # datasets from before weather (issue 17) were all clear
         self.weather = Weather(**self.manifest.get("weather", {"kind": "clear"}))
         # a dual-return sensor's frames hold a second return (docs/returns.md); no other's do
@@ -325,6 +347,7 @@ class Dataset(Sequence[Frame]):
             map=self.map(loc.sequence),
             sequence=loc.sequence,
             index_in_sequence=loc.index_in_sequence,
+            level=self.level,
         )
 
     def __iter__(self) -> Iterator[Frame]:

@@ -249,7 +249,7 @@ def sensor_choice(top: Table, base: Path, known: SensorCheck | None) -> SensorCh
     m = t.table("mount")
     mount = Mount(xyz=m.triple("xyz"), rpy=m.triple("rpy"))
     if mount.rpy is not None and (why := mount_tilt_problem(mount.rpy)):
-        raise ScenarioError(f"{m.where}: {m.key('rpy')}: {why} (boxes are labelled upright in the sensor frame)")
+        raise ScenarioError(f"{m.where}: {m.key('rpy')}: {why}")
     m.finish({"xyz", "rpy"})
     t.finish({"preset", "mount"})
     return SensorChoice(preset=preset, mount=mount)

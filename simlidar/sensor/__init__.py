@@ -2,7 +2,7 @@
 
 from .effects import Effects, apply_effects, detection_probability, detection_threshold, return_intensity
 from .rangeimage import azimuth_to_column, column_azimuths, elevation_to_row, project_points
-from .spec import LidarSpec, SpecError, known_presets, load_spec, mount_pose, spec_to_dict
+from .spec import LidarSpec, SpecError, known_presets, level_from_sensor, load_spec, mount_pose, spec_to_dict
 
 __all__ = [
     "Effects",
@@ -15,6 +15,7 @@ __all__ = [
     "detection_threshold",
     "elevation_to_row",
     "known_presets",
+    "level_from_sensor",
     "load_spec",
     "mount_pose",
     "project_points",

@@ -26,8 +26,10 @@ __all__ = [
     "LidarSpec",
     "SpecError",
     "known_presets",
+    "level_from_sensor",
     "load_spec",
     "mount_pose",
+    "mount_roll_pitch",
     "mount_tilt_problem",
     "rpy_matrix",
     "spec_from_dict",
@@ -81,7 +83,8 @@ class LidarSpec:
                     inside the beam's footprint at range edges, mixed by the detection rule).
     ego_body:       ``EGO_BODY_MODES``: "off" (default: the ego's body is not in the scene), "drop" (its
                     body occludes and its returns are removed) or "keep" (they are kept, as Semantic.EGO).
-    mount:          (4, 4) sensor -> vehicle pose.
+    mount:          (4, 4) sensor -> vehicle pose; roll and pitch within ±10 deg (``MAX_MOUNT_TILT_DEG``).
+                    A tilted sensor's boxes are labelled in its level frame (``level``, docs/conventions.md).
     """
 
     name: str
@@ -130,6 +133,8 @@ class LidarSpec:
         mount = np.asarray(self.mount, dtype=np.float64)
         if mount.shape != (4, 4) or not np.all(np.isfinite(mount)):
             raise SpecError(f"{where}: mount must be a finite 4x4 pose")
+        if why := mount_tilt_problem(mount_roll_pitch(mount)):
+            raise SpecError(f"{where}: mount: {why}")
         checks = [
             ("columns", isinstance(self.columns, int | np.integer) and self.columns >= 1, "an integer >= 1"),
             ("rotation_hz", _finite(self.rotation_hz) and self.rotation_hz > 0, "a positive number"),
@@ -194,6 +199,16 @@ class LidarSpec:
         """Sensor -> world from vehicle -> world pose(s) (..., 4, 4)."""
         return np.asarray(vehicle_pose, dtype=np.float64) @ self.mount
 
+    @property
+    def level(self) -> np.ndarray:
+        """(4, 4) level <- sensor (``level_from_sensor`` of the mount): the identity for a level mount."""
+        return level_from_sensor(self.mount)
+
+    @property
+    def tilted(self) -> bool:
+        """Whether the mount has roll or pitch (its boxes' frame is then not the sensor frame)."""
+        return not _is_level(self.mount)
+
 
 def _finite(x) -> bool:
     return isinstance(x, int | float | np.integer | np.floating) and math.isfinite(x)
@@ -239,8 +254,9 @@ def rpy_matrix(roll: float, pitch: float, yaw: float) -> np.ndarray:
     return rz @ ry @ rx
 
 
-# Dataset boxes are upright in the sensor frame (docs/conventions.md), exact only for a level mount;
-# beyond 10 degrees of roll or pitch that is no longer a small error. Yaw is free.
+# Boxes are exact for any tilt (they are labelled in the level frame, docs/conventions.md); the limit
+# catches mountings no car has (nuScenes' LIDAR_TOP is 1.4 deg off level), above all degrees written
+# where radians are read ("rpy = [0, 1.4, 0]" is 80 deg). Yaw is free.
 MAX_MOUNT_TILT_DEG = 10.0
 
 
@@ -250,6 +266,35 @@ def mount_tilt_problem(rpy) -> str | None:
         if abs(math.degrees(angle)) > MAX_MOUNT_TILT_DEG:
             return f"{name} {math.degrees(angle):.1f} deg is beyond ±{MAX_MOUNT_TILT_DEG:g} deg"
     return None
+
+
+def _is_level(mount: np.ndarray) -> bool:
+    """Whether a pose's z axis is exactly its parent's (no roll, no pitch: ``rpy_matrix(0, 0, yaw)``)."""
+    r = np.asarray(mount, dtype=np.float64)[:3, :3]
+    return bool(r[2, 0] == 0.0 and r[2, 1] == 0.0 and r[2, 2] == 1.0)
+
+
+def mount_roll_pitch(mount: np.ndarray) -> tuple[float, float]:
+    """(roll, pitch) rad of a sensor -> vehicle pose, as ``rpy_matrix`` composes them."""
+    r = np.asarray(mount, dtype=np.float64)[:3, :3]
+    return float(np.arctan2(r[2, 1], r[2, 2])), float(-np.arcsin(np.clip(r[2, 0], -1.0, 1.0)))
+
+
+def level_from_sensor(mount: np.ndarray) -> np.ndarray:
+    """(4, 4) level <- sensor for a sensor -> vehicle ``mount``: its roll and pitch, a pure rotation.
+
+    The level frame is where boxes are labelled: the sensor's origin, the sensor's heading (its x axis
+    projected onto the vehicle's ground plane), z along the vehicle's up. For a mount
+    ``rpy_matrix(roll, pitch, yaw)`` it is Ry(pitch) Rx(roll). A level mount gives the identity exactly
+    (so a level sensor's labels keep their bytes).
+    """
+    out = np.eye(4)
+    if _is_level(mount):
+        return out
+    r = np.asarray(mount, dtype=np.float64)[:3, :3]
+    yaw = np.arctan2(r[1, 0], r[0, 0])
+    out[:3, :3] = rpy_matrix(0.0, 0.0, yaw).T @ r
+    return out
 
 
 def mount_pose(xyz, rpy) -> np.ndarray:

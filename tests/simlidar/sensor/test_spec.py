@@ -2,6 +2,7 @@ import numpy as np
 import pytest
 
 from simlidar.sensor import LidarSpec, SpecError, known_presets, load_spec
+from simlidar.sensor.spec import level_from_sensor, mount_pose, mount_roll_pitch, rpy_matrix
 
 HDL32E_DEG = [
     10.67, 9.33, 8.00, 6.67, 5.33, 4.00, 2.67, 1.33, 0.00, -1.33, -2.67, -4.00, -5.33, -6.67, -8.00, -9.33,
@@ -123,3 +124,21 @@ def test_a_mount_tilted_beyond_ten_degrees_is_refused(tmp_path, rpy, what):
         load_spec(write(tmp_path, GOOD.replace("rpy = [0.0, 0.0, 0.0]", f"rpy = {rpy}")))
     # nuScenes' 1.4 degrees, and any yaw, are fine
     load_spec(write(tmp_path, GOOD.replace("rpy = [0.0, 0.0, 0.0]", "rpy = [0.0059, 0.0242, 3.0]")))
+
+
+def test_a_spec_built_in_code_refuses_a_tilt_beyond_ten_degrees_too():
+    spec = load_spec("hdl32e")
+    with pytest.raises(SpecError, match=r"^sensor 'hdl32e': mount: pitch -10\.3 deg is beyond ±10 deg$"):
+        spec.with_overrides(mount=mount_pose([0.0, 0.0, 1.8], [0.0, -0.18, 0.0]))
+
+
+def test_the_level_frame_of_a_mount():
+    # level <- sensor is Ry(pitch) Rx(roll): the yaw stays in the sensor's heading, the level frame's own
+    roll, pitch, yaw = 0.02, -0.05, 2.5
+    level = level_from_sensor(mount_pose([0.3, 0.0, 1.8], [roll, pitch, yaw]))
+    np.testing.assert_allclose(level[:3, :3], rpy_matrix(roll, pitch, 0.0), atol=1e-12)
+    assert np.all(level[:3, 3] == 0) and np.all(level[3] == [0, 0, 0, 1])
+    np.testing.assert_allclose(mount_roll_pitch(mount_pose([0, 0, 0], [roll, pitch, yaw])), (roll, pitch))
+    # a level mount (any yaw) gives the identity exactly, so its labels keep their bytes
+    flat = load_spec("hdl32e").with_overrides(mount=mount_pose([0.0, 0.0, 1.8], [0.0, 0.0, 1.0]))
+    assert not flat.tilted and np.array_equal(flat.level, np.eye(4))

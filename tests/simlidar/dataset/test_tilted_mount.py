@@ -1,0 +1,78 @@
+"""A sensor mounted off level: boxes upright in its level frame, and its points inside them there."""
+
+import numpy as np
+import pytest
+
+import simlidar.dataset as dataset
+from simlidar import scenario as scenarios
+from simlidar.generate import generate, make_plan
+from simlidar.geometry import box_poses, invert, transform_points
+from simlidar.sensor.spec import rpy_matrix
+
+ROLL, PITCH = np.radians(-2.0), np.radians(3.0)
+
+
+@pytest.fixture(scope="module")
+def tilted(tmp_path_factory, tiny_scenario, world_cache, ideal_dataset):
+    """The tiny scenario's first 4 frames (ideal sensor) with its hdl32e rolled -2 deg and pitched 3 deg
+    (after ideal_dataset, which builds the world cache this reuses)."""
+    root = tmp_path_factory.mktemp("tilted")
+    text = tiny_scenario.read_text() + f"\n[sensor.mount]\nrpy = [{float(ROLL)!r}, {float(PITCH)!r}, 0.0]\n"
+    (root / "tilted.toml").write_text(text)
+    scenario = scenarios.load(root / "tilted.toml")
+    plan = make_plan(scenario, text, frames=4, frames_per_sequence=4, ideal=True)
+    generate(root / "ds", plan, workers=1, cache_dir=world_cache)
+    return dataset.open(root / "ds")
+
+
+def _worst_excess(frame, xyz: np.ndarray) -> float:
+    """The largest distance (m) by which an actor's point lies outside its box, each point carried with
+    its actor from its firing time to the sweep's end (as test_dataset_labels does)."""
+    worst = -np.inf
+    for j, track in enumerate(frame.track_ids):
+        mine = frame.sweep.instance == track
+        if not mine.any():
+            continue
+        dt = frame.timestamp - frame.sweep.time[mine]
+        points = xyz[mine].astype(np.float64) + dt[:, None] * frame.velocities[j]
+        local = transform_points(invert(box_poses(frame.boxes[j])), points)
+        worst = max(worst, float((np.abs(local) - frame.boxes[j, 3:6] / 2).max()))
+    return worst
+
+
+def test_the_level_frame_is_the_mounts_roll_and_pitch(tilted):
+    assert tilted.sensor.tilted
+    np.testing.assert_allclose(tilted.level[:3, :3], rpy_matrix(ROLL, PITCH, 0.0), atol=1e-12)
+    frame = tilted.labels(0)
+    # label frame -> world: the sensor's position, and z up (the vehicle is level on the road)
+    np.testing.assert_allclose(frame.label_pose[:3, 3], frame.ego_pose[:3, 3])
+    np.testing.assert_allclose(frame.label_pose[:3, 2], [0.0, 0.0, 1.0], atol=1e-12)
+
+
+def test_boxes_of_a_tilted_mount_contain_their_actors_points(tilted):
+    checked = 0
+    for frame in tilted:
+        points = int(sum(np.count_nonzero(frame.sweep.instance == t) for t in frame.track_ids))
+        if not points:
+            continue
+        assert _worst_excess(frame, frame.level_xyz) < 0.03, frame.index_in_sequence
+        # the same points as fired (sensor frame) miss their boxes: 3 deg is 0.5 m at 10 m
+        assert _worst_excess(frame, frame.sweep.xyz) > 0.3, frame.index_in_sequence
+        checked += points
+    assert checked > 300
+
+
+def test_trajectories_of_a_tilted_mount_follow_the_label_poses(tilted):
+    frames = list(tilted)
+    compared = 0
+    for a, f in enumerate(frames):
+        for b in range(a + 1, len(frames)):
+            g = frames[b]
+            to_f = invert(f.label_pose) @ g.label_pose
+            for j, track in enumerate(f.track_ids):
+                k = np.flatnonzero(g.track_ids == track)
+                if len(k):
+                    centre = transform_points(to_f, g.boxes[k[0], :3])[:2]
+                    np.testing.assert_allclose(f.future[j, b - a - 1], centre, atol=1e-4)
+                    compared += 1
+    assert compared > 20
