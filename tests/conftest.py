@@ -141,6 +141,27 @@ def sensor_dataset(tmp_path_factory, make_dataset) -> Path:
     return _shared_dataset(tmp_path_factory, make_dataset, "sensor")
 
 
+# The tilted mount of ``tilted_dataset``: rolled -2 deg, pitched 3 deg (rad).
+TILT_ROLL, TILT_PITCH = -0.03490658503988659, 0.05235987755982989
+
+
+@pytest.fixture(scope="session")
+def tilted_dataset(tmp_path_factory, ideal_dataset, world_cache) -> Path:
+    """The tiny scenario's first 4 frames (ideal sensor) with its hdl32e rolled -2 deg and pitched 3 deg
+    by the scenario's ``[sensor.mount]``; after ``ideal_dataset``, whose world cache it reuses (1.5 s)."""
+    from simlidar import scenario as scenarios
+    from simlidar.generate import generate, make_plan
+
+    root = _shared_root(tmp_path_factory) / "dataset-tilted"
+    root.mkdir(exist_ok=True)
+    text = TINY_SCENARIO.read_text() + f"\n[sensor.mount]\nrpy = [{TILT_ROLL!r}, {TILT_PITCH!r}, 0.0]\n"
+    with _locked(root / "lock"):
+        (root / "tilted.toml").write_text(text)
+        plan = make_plan(scenarios.load(root / "tilted.toml"), text, frames=4, frames_per_sequence=4, ideal=True)
+        generate(root / "ds", plan, workers=1, cache_dir=world_cache)
+    return root / "ds"
+
+
 @dataclass(frozen=True)
 class CitySweep:
     """One sweep of a fixed scene, and what it was before weather and second returns existed.

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..dataset import LABEL_NAMES, Dataset, FrameLabels, LabelAccess
+from ..dataset import LABEL_NAMES, Dataset, FrameLabels, LabelAccess, label_pose
 from ..errors import InputError
 from ._visibility import lidar_visibility
 
@@ -26,7 +26,8 @@ _ARRAYS = ("timestamp", "ego_pose", *LABEL_NAMES, "xyz", "valid", "intensity", "
 
 @dataclass(frozen=True, eq=False)
 class ExportFrame(LabelAccess):
-    """One frame, reduced to what the writers use. Everything is in the sensor frame at the sweep's end.
+    """One frame, reduced to what the writers use, at the sweep's end: points in the sensor frame
+    (``ego_pose``: sensor -> world), labels in the label frame (``label_pose``; docs/conventions.md).
 
     labels: the frame's FrameLabels as the reader gives them, also as attributes (``frame.boxes``, ...).
     points (M, 3) float32, intensity (M,) float32 (as stored, ~0..1), ring (M,) int64: the valid returns
@@ -34,6 +35,7 @@ class ExportFrame(LabelAccess):
     second returns follow the first ones, in the same order (docs/export.md): the first
     ``first_returns`` rows are the first returns.
     visibility (N,): lidar_visibility of each box.
+    level (4, 4): level <- sensor, the dataset's (``Dataset.level``; the identity for a level mount).
     """
 
     index: int
@@ -47,6 +49,12 @@ class ExportFrame(LabelAccess):
     ring: np.ndarray
     visibility: np.ndarray
     first_returns: int
+    level: np.ndarray
+
+    @property
+    def label_pose(self) -> np.ndarray:
+        """(4, 4) label frame -> world: where the boxes are (``ego_pose`` for a level mount)."""
+        return label_pose(self.ego_pose, self.level)
 
 
 def dataset_identity(manifest: dict) -> str:
@@ -99,9 +107,17 @@ def read_frames(dataset: Dataset, locations: Sequence[tuple[int, int, int]]) -> 
             intensity=intensity,
             ring=ring,
             visibility=lidar_visibility(
-                labels.boxes, labels.track_ids, labels.num_points, a["xyz"], valid, a["instance"], elevation
+                labels.boxes,
+                labels.track_ids,
+                labels.num_points,
+                a["xyz"],
+                valid,
+                a["instance"],
+                elevation,
+                dataset.level,
             ),
             first_returns=first,
+            level=dataset.level,
         )
 
 

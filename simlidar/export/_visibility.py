@@ -40,11 +40,13 @@ def lidar_visibility(
     valid: np.ndarray,
     instance: np.ndarray,
     elevation: np.ndarray,
+    level: np.ndarray | None = None,
 ) -> np.ndarray:
     """(N,) float64 in [0, 1]: the unblocked fraction of each box's window; 0 for a box with no points.
 
-    boxes (N, 7) in the sensor frame; xyz (H, W, 3), valid (H, W), instance (H, W): the sweep;
-    elevation (H,): the beam table (row 0 highest).
+    boxes (N, 7) in the label frame; xyz (H, W, 3), valid (H, W), instance (H, W): the sweep, in the
+    sensor frame; elevation (H,): the beam table (row 0 highest); level (4, 4): level <- sensor
+    (``Dataset.level``; None: a level mount, the label frame is the sensor frame).
     """
     n = len(boxes)
     out = np.zeros(n)
@@ -52,8 +54,12 @@ def lidar_visibility(
         return out
     width = valid.shape[1]
     rng = np.sqrt(np.einsum("hwc,hwc->hw", xyz, xyz))
-    corners = box_corners(boxes)
-    centre_az = np.arctan2(boxes[:, 1], boxes[:, 0])
+    corners, centres = box_corners(boxes), boxes[:, :3]
+    # The window is in the range image: a tilted sensor's corners and centres into the sensor frame.
+    if level is not None and not np.array_equal(level, np.eye(4)):
+        rotation = np.asarray(level, np.float64)[:3, :3]  # p_sensor = R^T p_level, so rows times R
+        corners, centres = corners @ rotation, centres @ rotation
+    centre_az = np.arctan2(centres[:, 1], centres[:, 0])
     # Corner azimuths relative to the centre's, so a box straddling +-pi (behind) spans no wrap.
     rel = wrap_angle(np.arctan2(corners[..., 1], corners[..., 0]) - centre_az[:, None])
     scale = width / (2.0 * np.pi)
@@ -62,7 +68,7 @@ def lidar_visibility(
     el = np.arctan2(corners[..., 2], np.hypot(corners[..., 0], corners[..., 1]))
     row_lo = elevation_to_row(el.max(axis=1), elevation)
     row_hi = elevation_to_row(el.min(axis=1), elevation)
-    limit = _nearest_distance(boxes) - _MARGIN_M
+    limit = _nearest_distance(boxes) - _MARGIN_M  # the frames share their origin: the same distance
     # A loop over boxes (tens per frame), each a small vectorised window.
     for j in np.flatnonzero(num_points > 0):
         rows = slice(row_lo[j], row_hi[j] + 1)

@@ -1,14 +1,16 @@
 """``simlidar export --format kitti``: the KITTI 3D-object layout (docs/export.md).
 
     NDIR/training/velodyne/%06d.bin     float32 x, y, z, reflectance (0..1) per return, sensor frame
-    NDIR/training/label_2/%06d.txt      one line per box, KITTI's 15 fields, boxes in the camera frame
+    NDIR/training/label_2/%06d.txt      one line per box, KITTI's 15 fields, boxes in the (level) camera frame
     NDIR/training/calib/%06d.txt        P0..P3, R0_rect, Tr_velo_to_cam, Tr_imu_to_velo
     NDIR/ImageSets/train.txt            every frame id
     NDIR/simlidar-export.json           which dataset frame each id is
 
 There is no camera: a virtual one sits at the LiDAR's origin looking forward (KITTI's image size
 and intrinsics), so labels follow KITTI's geometry exactly and the 2D boxes are the 3D boxes'
-projections. image_2 is not written.
+projections. image_2 is not written. The camera is level, as KITTI's rectified camera is: a sensor
+mounted off level has its roll and pitch in Tr_velo_to_cam, and the boxes (upright in the level
+frame, docs/conventions.md) are upright in the camera frame.
 """
 
 from __future__ import annotations
@@ -76,15 +78,17 @@ _OCCLUDED_BELOW = (0.8, 0.4)
 _EDGES = np.array([[0, 1], [1, 2], [2, 3], [3, 0], [4, 5], [5, 6], [6, 7], [7, 4], [0, 4], [1, 5], [2, 6], [3, 7]])
 
 
-def calib_text(mount: np.ndarray) -> str:
-    """A KITTI calib file. The "IMU" is the vehicle frame: Tr_imu_to_velo = inverse of the sensor mount."""
+def calib_text(mount: np.ndarray, level: np.ndarray | None = None) -> str:
+    """A KITTI calib file. The "IMU" is the vehicle frame: Tr_imu_to_velo = inverse of the sensor mount;
+    Tr_velo_to_cam = the camera axes times ``level`` (level <- sensor; None or the identity: a level mount)."""
 
     def row(name: str, m: np.ndarray) -> str:
         return f"{name}: " + " ".join(f"{v:.12e}" for v in np.asarray(m, np.float64).ravel() + 0.0) + "\n"
 
     lines = [row(f"P{i}", P2) for i in range(4)]  # one virtual camera: P0..P3 alike
     lines.append(row("R0_rect", R0_RECT))
-    lines.append(row("Tr_velo_to_cam", CAM_FROM_VELO[:3]))
+    tilted = level is not None and not np.array_equal(level, np.eye(4))
+    lines.append(row("Tr_velo_to_cam", (CAM_FROM_VELO @ level if tilted else CAM_FROM_VELO)[:3]))
     lines.append(row("Tr_imu_to_velo", invert(mount)[:3]))
     return "".join(lines)
 
@@ -126,7 +130,7 @@ def _image_boxes(corners_cam: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def labels_from_boxes(
     boxes: np.ndarray, kitti_types: np.ndarray, visibility: np.ndarray, num_points: np.ndarray
 ) -> list[str]:
-    """KITTI label lines of sensor-frame boxes (N, 7): type truncated occluded alpha bbox(4) h w l x y z rotation_y.
+    """KITTI label lines of label-frame boxes (N, 7): type truncated occluded alpha bbox(4) h w l x y z rotation_y.
 
     location is the bottom centre in the (rectified) camera frame; rotation_y is the heading about the
     camera's y (down) axis, 0 along camera x; alpha = rotation_y minus the viewing ray's angle.
@@ -174,7 +178,7 @@ def export_kitti(
     Frame ids count 000000, 000001, ... in dataset order. ``out`` must not exist unless ``force``.
     """
     locations = frame_locations(dataset, frames)
-    calib = calib_text(dataset.sensor.mount)
+    calib = calib_text(dataset.sensor.mount, dataset.level)
     with output_dir(out, dataset.path, force) as root:
         dirs = {name: root / "training" / name for name in ("velodyne", "label_2", "calib")}
         for d in dirs.values():

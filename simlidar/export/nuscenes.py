@@ -225,7 +225,7 @@ class _Writer:
             }
         )
         self.ego_poses.append(_pose_record(sd_tok, f.ego_pose @ self.sensor_from_ego, ts))
-        world = transform_boxes(f.ego_pose, f.boxes)
+        world = transform_boxes(f.label_pose, f.boxes)  # upright in the world (docs/export.md)
         n = len(f.boxes)
         self.ann_parts.append(
             {
@@ -236,7 +236,7 @@ class _Writer:
                 "translation": world[:, :3],
                 "size": world[:, [4, 3, 5]],  # nuScenes: width, length, height
                 "rotation": yaw_quaternions(wrap_angle(world[:, 6])),
-                "velocity": transform_vectors(f.ego_pose, f.velocities),
+                "velocity": transform_vectors(f.label_pose, f.velocities),
                 "num_lidar_pts": np.asarray(f.num_points, np.int64),
                 "visibility": _visibility_tokens(f.visibility),
             }

@@ -4,25 +4,15 @@ import numpy as np
 import pytest
 
 import simlidar.dataset as dataset
-from simlidar import scenario as scenarios
-from simlidar.generate import generate, make_plan
 from simlidar.geometry import box_poses, invert, transform_points
 from simlidar.sensor.spec import rpy_matrix
 
-ROLL, PITCH = np.radians(-2.0), np.radians(3.0)
+TILT_ROLL, TILT_PITCH = np.radians(-2.0), np.radians(3.0)  # tests/conftest.py's tilted_dataset
 
 
 @pytest.fixture(scope="module")
-def tilted(tmp_path_factory, tiny_scenario, world_cache, ideal_dataset):
-    """The tiny scenario's first 4 frames (ideal sensor) with its hdl32e rolled -2 deg and pitched 3 deg
-    (after ideal_dataset, which builds the world cache this reuses)."""
-    root = tmp_path_factory.mktemp("tilted")
-    text = tiny_scenario.read_text() + f"\n[sensor.mount]\nrpy = [{float(ROLL)!r}, {float(PITCH)!r}, 0.0]\n"
-    (root / "tilted.toml").write_text(text)
-    scenario = scenarios.load(root / "tilted.toml")
-    plan = make_plan(scenario, text, frames=4, frames_per_sequence=4, ideal=True)
-    generate(root / "ds", plan, workers=1, cache_dir=world_cache)
-    return dataset.open(root / "ds")
+def tilted(tilted_dataset):
+    return dataset.open(tilted_dataset)
 
 
 def _worst_excess(frame, xyz: np.ndarray) -> float:
@@ -42,7 +32,7 @@ def _worst_excess(frame, xyz: np.ndarray) -> float:
 
 def test_the_level_frame_is_the_mounts_roll_and_pitch(tilted):
     assert tilted.sensor.tilted
-    np.testing.assert_allclose(tilted.level[:3, :3], rpy_matrix(ROLL, PITCH, 0.0), atol=1e-12)
+    np.testing.assert_allclose(tilted.level[:3, :3], rpy_matrix(TILT_ROLL, TILT_PITCH, 0.0), atol=1e-12)
     frame = tilted.labels(0)
     # label frame -> world: the sensor's position, and z up (the vehicle is level on the road)
     np.testing.assert_allclose(frame.label_pose[:3, 3], frame.ego_pose[:3, 3])

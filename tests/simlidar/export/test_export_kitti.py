@@ -8,7 +8,7 @@ import pytest
 import simlidar.dataset as dataset
 from simlidar.export import export_kitti
 from simlidar.export.kitti import IMAGE_SIZE, KITTI_TYPES
-from simlidar.geometry import wrap_angle
+from simlidar.geometry import transform_points, wrap_angle
 
 CALIB_KEYS = ("P0", "P1", "P2", "P3", "R0_rect", "Tr_velo_to_cam", "Tr_imu_to_velo")
 
@@ -126,3 +126,40 @@ def test_velodyne_holds_the_valid_returns(kitti, sensor_dataset):
         np.testing.assert_array_equal(scan[:, :3], frame.sweep.xyz[valid])
         assert scan[:, 3].min() >= 0.0 and scan[:, 3].max() <= 1.0
         np.testing.assert_allclose(scan[:, 3], np.clip(frame.sweep.intensity[valid], 0, 1))
+
+
+def _excess_in_kitti_box(row, points_cam: np.ndarray) -> float:
+    """The largest distance (m) by which camera-frame points (M, 3) lie outside a KITTI label's box
+    (location: bottom centre, camera y down; rotation_y about y, 0 along camera x)."""
+    h, w, l = map(float, row[8:11])
+    ry = float(row[14])
+    d = points_cam - (np.array(list(map(float, row[11:14]))) - [0.0, h / 2, 0.0])
+    along = d @ [np.cos(ry), 0.0, -np.sin(ry)]
+    across = d @ [np.sin(ry), 0.0, np.cos(ry)]
+    return float(max((np.abs(along) - l / 2).max(), (np.abs(across) - w / 2).max(), (np.abs(d[:, 1]) - h / 2).max()))
+
+
+def test_a_tilted_mounts_points_fall_in_their_boxes_through_calib(tilted_dataset, tmp_path):
+    ds = dataset.open(tilted_dataset)
+    export_kitti(ds, tmp_path / "k")
+    checked, untreated = 0, 0.0
+    for i in range(len(ds)):
+        frame = ds[i]
+        calib = _calib(tmp_path / "k" / "training" / "calib" / f"{i:06d}.txt")
+        cam_from_velo = _homogeneous(calib["Tr_velo_to_cam"])
+        assert abs(cam_from_velo[1, 0]) > 0.04  # the pitch is in it: camera y (down) has a velo x part
+        rows = _labels(tmp_path / "k" / "training" / "label_2" / f"{i:06d}.txt")
+        for row, track, velocity in zip(rows, frame.track_ids, frame.velocities, strict=True):
+            mine = frame.sweep.instance == track
+            if not mine.any():
+                continue
+            # carried with the actor to the sweep's end in the level frame, then back into velo coordinates
+            dt = frame.timestamp - frame.sweep.time[mine]
+            level = frame.level_xyz[mine].astype(np.float64) + dt[:, None] * velocity
+            velo = level @ frame.level[:3, :3]
+            assert _excess_in_kitti_box(row, transform_points(cam_from_velo, velo)) < 0.03
+            checked += int(mine.sum())
+            # without the tilt in Tr_velo_to_cam (the camera axes alone), the points would miss the boxes
+            untilted = transform_points(cam_from_velo @ frame.level.T, velo)
+            untreated = max(untreated, _excess_in_kitti_box(row, untilted))
+    assert checked > 300 and untreated > 0.3

@@ -9,6 +9,7 @@ import pytest
 import simlidar.dataset as dataset
 from simlidar.export import export_nuscenes
 from simlidar.export._geometry import quaternions_from_rotations
+from simlidar.export.nuscenes import SENSOR_FROM_LIDAR_TOP
 from simlidar.geometry import rotation_exp, transform_boxes, transform_points, wrap_angle
 
 matplotlib.use("Agg")
@@ -183,3 +184,35 @@ def test_quaternions_from_rotations_agree_with_pyquaternion():
     assert np.all(q[:, 0] >= 0)
     for qi, ri in zip(q, rot, strict=True):
         np.testing.assert_allclose(Quaternion(qi).rotation_matrix, ri, atol=1e-12)
+
+
+def test_a_tilted_mounts_points_fall_in_its_upright_global_boxes(tilted_dataset, tmp_path):
+    ds = dataset.open(tilted_dataset)
+    export_nuscenes(ds, tmp_path / "nus", version=VERSION)
+    nusc = nuscenes.NuScenes(version=VERSION, dataroot=str(tmp_path / "nus"), verbose=False)
+    cs = nusc.calibrated_sensor[0]
+    # the calibrated sensor holds the mount's whole rotation, roll and pitch included
+    lidar_top = transform_matrix(cs["translation"], Quaternion(cs["rotation"]))
+    np.testing.assert_allclose(lidar_top @ np.linalg.inv(SENSOR_FROM_LIDAR_TOP), ds.sensor.mount, atol=1e-9)
+    checked = 0
+    for i, sample in enumerate(_samples_in_order(nusc)):
+        frame = ds[i]
+        sd = nusc.get("sample_data", sample["data"]["LIDAR_TOP"])
+        ego = nusc.get("ego_pose", sd["ego_pose_token"])
+        to_global = transform_matrix(ego["translation"], Quaternion(ego["rotation"])) @ lidar_top
+        points = LidarPointCloud.from_file(nusc.get_sample_data_path(sd["token"])).points[:3].T.astype(np.float64)
+        instance = frame.sweep.instance[frame.sweep.valid]
+        dt = frame.timestamp - frame.sweep.time[frame.sweep.valid]
+        centres = transform_points(frame.label_pose, frame.boxes[:, :3])  # the boxes' frame -> global
+        for ann_token in sample["anns"]:
+            ann, box = nusc.get("sample_annotation", ann_token), nusc.get_box(ann_token)
+            j = int(np.argmin(np.linalg.norm(centres - box.center, axis=1)))
+            np.testing.assert_allclose(box.center, centres[j], atol=1e-9)
+            assert np.abs(box.orientation.yaw_pitch_roll[1:]).max() < 1e-12  # upright in the world
+            mine = instance == frame.track_ids[j]
+            # the devkit's chain to global, each point carried with its actor to the sweep's end
+            world = transform_points(to_global, points[mine]) + dt[mine, None] * np.asarray(ann["velocity"])
+            local = (world - box.center) @ box.rotation_matrix
+            assert (np.abs(local) - box.wlh[[1, 0, 2]] / 2).max() < 0.03
+            checked += int(mine.sum())
+    assert checked > 300
