@@ -50,7 +50,8 @@ class FrameMotion:
     index:     (F,) int64 dataset indices, ascending and distinct.
     sequence:  (F,) int64 the sequence each frame belongs to.
     timestamp: (F,) float64 seconds.
-    ego_pose:  (F, 4, 4) float64 sensor -> world at the sweep's end.
+    ego_pose:  (F, 4, 4) float64 the frame the detections are in -> world at the sweep's end: the
+               label frame (``Frame.label_pose``; the sensor frame, ``ego_pose``, for a level mount).
     """
 
     index: np.ndarray

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from .classes import Semantic
+from .dataset.level import level_points
 from .dataset.reader import Frame
 from .geometry import bev_corners
 from .io import atomic_write
@@ -84,7 +85,7 @@ def render_frame(frame: Frame, out: str | Path, colour: str = "class", roi: floa
     # Map layers: an RGB image of the BEV grid (row 0 forward, column 0 left), drawn so that
     # plot x = the sensor's -y (left on the left) and plot y = the sensor's x (forward up).
     res = 0.25
-    raster = frame.map.rasterize(frame.ego_pose, roi, res)
+    raster = frame.map.rasterize(frame.label_pose, roi, res)  # the boxes' frame (docs/conventions.md)
     image = np.full((raster.shape[1], raster.shape[2], 3), 0.08)
     for name in ("drivable_area", "sidewalks", "crossings", "lane_boundaries", "lane_centerlines"):
         if name in frame.map.layers:
@@ -92,9 +93,10 @@ def render_frame(frame: Frame, out: str | Path, colour: str = "class", roi: floa
             image[on] = _MAP_TINT[name]
     ax.imshow(image, extent=(half, -half, -half, half), interpolation="nearest")
 
-    # Points: (x, y) in the sensor frame drawn at (-y, x)... with the x axis inverted below, plot (y, x).
+    # Points: (x, y) in the label frame (the sensor's, unless it is tilted) drawn at (-y, x)... with the
+    # x axis inverted below, plot (y, x).
     valid = sweep.valid
-    xyz = sweep.xyz[valid]
+    xyz = frame.level_xyz[valid]
     inside = (np.abs(xyz[:, 0]) < half) & (np.abs(xyz[:, 1]) < half)
     xyz = xyz[inside]
     if colour == "class":
@@ -102,7 +104,7 @@ def render_frame(frame: Frame, out: str | Path, colour: str = "class", roi: floa
         ax.scatter(xyz[:, 1], xyz[:, 0], s=1.2, c=rgb, linewidths=0, zorder=2)
         if sweep.second is not None:  # a dual-return sensor's second returns: rings in their class colour
             v2 = sweep.second.valid
-            xyz2 = sweep.second.xyz[v2]
+            xyz2 = level_points(sweep.second.xyz, frame.level)[v2]
             in2 = (np.abs(xyz2[:, 0]) < half) & (np.abs(xyz2[:, 1]) < half)
             rgb2 = _class_rgb(sweep.second.label[v2][in2])
             ax.scatter(xyz2[in2, 1], xyz2[in2, 0], s=6.0, facecolors="none", edgecolors=rgb2, linewidths=0.5, zorder=3)
@@ -110,7 +112,7 @@ def render_frame(frame: Frame, out: str | Path, colour: str = "class", roi: floa
         sc = ax.scatter(
             xyz[:, 1], xyz[:, 0], s=0.6, c=xyz[:, 2], cmap="viridis", vmin=-2.5, vmax=3.0, linewidths=0, zorder=2
         )
-        fig.colorbar(sc, ax=ax, fraction=0.03, pad=0.01, label="height in sensor frame (m)")
+        fig.colorbar(sc, ax=ax, fraction=0.03, pad=0.01, label="height above the sensor (m)")
 
     # Boxes, heading ticks, track ids, past (dotted) and future (solid) centres.
     for j in range(len(frame.boxes)):

@@ -147,8 +147,9 @@ TILT_ROLL, TILT_PITCH = -0.03490658503988659, 0.05235987755982989
 
 @pytest.fixture(scope="session")
 def tilted_dataset(tmp_path_factory, ideal_dataset, world_cache) -> Path:
-    """The tiny scenario's first 4 frames (ideal sensor) with its hdl32e rolled -2 deg and pitched 3 deg
-    by the scenario's ``[sensor.mount]``; after ``ideal_dataset``, whose world cache it reuses (1.5 s)."""
+    """The tiny scenario's first 5 frames (ideal sensor; one window of the tiny model) with its hdl32e
+    rolled -2 deg and pitched 3 deg by the scenario's ``[sensor.mount]``; after ``ideal_dataset``, whose
+    world cache it reuses (1.5 s)."""
     from simlidar import scenario as scenarios
     from simlidar.generate import generate, make_plan
 
@@ -157,7 +158,7 @@ def tilted_dataset(tmp_path_factory, ideal_dataset, world_cache) -> Path:
     text = TINY_SCENARIO.read_text() + f"\n[sensor.mount]\nrpy = [{TILT_ROLL!r}, {TILT_PITCH!r}, 0.0]\n"
     with _locked(root / "lock"):
         (root / "tilted.toml").write_text(text)
-        plan = make_plan(scenarios.load(root / "tilted.toml"), text, frames=4, frames_per_sequence=4, ideal=True)
+        plan = make_plan(scenarios.load(root / "tilted.toml"), text, frames=5, frames_per_sequence=5, ideal=True)
         generate(root / "ds", plan, workers=1, cache_dir=world_cache)
     return root / "ds"
 

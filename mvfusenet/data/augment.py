@@ -7,6 +7,10 @@ a virtual change of the sensor's mounting: every sweep of the window is re-expre
 unchanged: P A^-1 A p = P p), boxes, trajectories and velocities are transformed by A, and the map is
 rasterised around the new pose (``ego_pose @ inv(A)``). Relative sweep motion is conjugated,
 inv(P'_0) P'_k = A inv(P_0) P_k A^-1, so the whole window stays physically consistent.
+
+A is a move of the label frame (where boxes are upright and the BEV grid lies). A tilted sensor's
+points are in its sensor frame, level <- sensor = L away: they move by the same motion seen from
+there, L^-1 A L, and the poses by its inverse; L itself is unchanged (for a level mount L = I).
 """
 
 from __future__ import annotations
@@ -54,8 +58,14 @@ def augment_frames(frames: Sequence[FrameLike], transform: np.ndarray) -> list[F
     out = []
     for f in frames:
         s = f.sweep
+        level = np.asarray(f.level, dtype=np.float64)
+        if np.array_equal(level, np.eye(4)):
+            a_sensor, a_sensor_inv = a, a_inv
+        else:  # the same move of the points, seen from the tilted sensor
+            a_sensor = invert(level) @ a @ level
+            a_sensor_inv = invert(a_sensor)
         valid = np.asarray(s.valid, dtype=bool)
-        xyz = np.where(valid[..., None], transform_points(a, np.asarray(s.xyz, dtype=np.float64)), 0.0)
+        xyz = np.where(valid[..., None], transform_points(a_sensor, np.asarray(s.xyz, dtype=np.float64)), 0.0)
         sweep = SweepArrays(
             xyz=xyz.astype(np.float32),
             valid=valid,
@@ -81,10 +91,11 @@ def augment_frames(frames: Sequence[FrameLike], transform: np.ndarray) -> list[F
         out.append(
             FrameArrays(
                 sweep=sweep,
-                ego_pose=np.asarray(f.ego_pose, dtype=np.float64) @ a_inv,
+                ego_pose=np.asarray(f.ego_pose, dtype=np.float64) @ a_sensor_inv,
                 timestamp=f.timestamp,
                 labels=labels,
                 map=f.map,
+                level=level,
             )
         )
     return out

@@ -2,8 +2,9 @@
 
 Inputs (Sec. 3.1): each sweep is re-binned into the model's RV grid in its own capture pose (rows = the
 sensor's beams, columns = the conventions.md azimuth mapping with the config's width; a collision keeps
-the closest point), with per-point features [x, y, z] (own frame), [x, y, z] (reference = latest frame,
-through the poses) and intensity.
+the closest point), with per-point features [x, y, z] (own sensor frame), [x, y, z] (reference = the
+latest frame's label frame, through the poses: where the boxes are, and what the BEV grid is laid on)
+and intensity. A tilted sensor's range view stays as fired; only the reference coordinates are levelled.
 
 Targets (Sec. 3.4-3.5) on the BEV output grid, for the actors of the detection classes with at least
 ``min_points`` points in the reference sweep and their centre inside the ROI:
@@ -26,7 +27,7 @@ from collections.abc import Sequence
 import numpy as np
 import torch
 
-from simlidar.dataset import stop_level, stop_line_segments
+from simlidar.dataset import label_pose, stop_level, stop_line_segments
 from simlidar.errors import InputError
 from simlidar.geometry import invert, transform_points
 
@@ -84,9 +85,12 @@ def rv_inputs(
 ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """RV input images of a window of frames (the last is the reference).
 
-    Returns rv_features (S, 7, H, W) float32, rv_valid (S, H, W) bool and sweep_to_ref (S, 4, 4) float32.
+    Returns rv_features (S, 7, H, W) float32, rv_valid (S, H, W) bool and sweep_to_ref (S, 4, 4) float32
+    (sensor frame -> the reference's sensor frame: what warps one range view into another).
     """
     ref_inv = invert(np.asarray(frames[-1].ego_pose, dtype=np.float64))
+    level = np.asarray(frames[-1].level, dtype=np.float64)
+    tilted = not np.array_equal(level, np.eye(4))  # (a level mount's features keep their bytes)
     feats, owns, batch, poses = [], [], [], []
     for k, f in enumerate(frames):
         pose = np.asarray(f.ego_pose, dtype=np.float64)
@@ -98,7 +102,7 @@ def rv_inputs(
         if not (np.all(np.isfinite(xyz)) and np.all(np.isfinite(intensity))):
             raise InputError(f"frame {k} (t={f.timestamp}): NaN or inf in the valid points' xyz or intensity")
         to_ref = ref_inv @ pose
-        ref = transform_points(to_ref, xyz)
+        ref = transform_points(level @ to_ref if tilted else to_ref, xyz)  # in the label frame
         feats.append(np.concatenate([xyz, ref, intensity[:, None]], axis=1))
         owns.append(xyz)
         batch.append(np.full(len(xyz), k, dtype=np.int64))
@@ -227,7 +231,8 @@ def map_raster(ref: FrameLike, config: MVFuseNetConfig) -> np.ndarray:
     """The reference frame's map on the BEV input grid, (C_map, n_in, n_in) float32: the map layers, then
     the signal channel where ``config.signal_channel`` is on (``signal_raster``)."""
     n_in = config.bev.n_in
-    raster = np.asarray(ref.map.rasterize(ref.ego_pose, config.bev.roi_m, config.bev.in_cell_m), dtype=np.float32)
+    pose = label_pose(ref.ego_pose, ref.level)  # the BEV grid is the label frame's
+    raster = np.asarray(ref.map.rasterize(pose, config.bev.roi_m, config.bev.in_cell_m), dtype=np.float32)
     if raster.shape != (config.map_channels, n_in, n_in):
         raise InputError(
             f"map raster has shape {raster.shape}, expected ({config.map_channels}, {n_in}, {n_in}) "

@@ -7,12 +7,13 @@ each also an attribute of the frame (``frame.boxes`` is ``frame.labels.boxes``).
 
 Frames (docs/conventions.md): x forward, y left, z up; poses 4x4 float64 frame -> world; a sweep's
 points are in the sensor frame at the sweep's end time (motion-compensated); boxes, trajectories and
-velocities are in that same sensor frame.
+velocities are in the label frame: the sensor's level frame, ``level`` (level <- sensor) times the
+sensor frame, which is the sensor frame itself (``level`` the identity) unless the sensor is tilted.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Protocol, runtime_checkable
 
 import numpy as np
@@ -50,7 +51,8 @@ class MapLike(Protocol):
 class FrameLike(Protocol):
     """One labelled frame (every 0.1 s).
 
-    sweep; ego_pose (4, 4) float64 sensor -> world at the sweep end; timestamp float s; labels, a
+    sweep; ego_pose (4, 4) float64 sensor -> world at the sweep end; level (4, 4) float64 level <- sensor
+    (the labels' frame; the identity for a level mount); timestamp float s; labels, a
     ``FrameLabels`` (boxes (N, 7) [x, y, z, l, w, h, yaw], classes, track_ids, future (N, 30, 2) centres at
     +0.1 .. +3.0 s, ...: its docstring lists them); map. The labels the model reads are attributes of the
     frame as well: those declared after ``map`` (names of the schema's labels, which a test checks).
@@ -58,6 +60,7 @@ class FrameLike(Protocol):
 
     sweep: SweepLike
     ego_pose: np.ndarray
+    level: np.ndarray
     timestamp: float
     labels: FrameLabels
     map: MapLike
@@ -95,10 +98,11 @@ class SweepArrays:
 @dataclass(frozen=True)
 class FrameArrays(LabelAccess):
     """A concrete ``FrameLike``: ``frame.boxes`` etc. read ``frame.labels`` (``FrameLabels.empty()`` for a
-    frame without labels, as in the closed loop)."""
+    frame without labels, as in the closed loop); ``level`` defaults to a level mount's identity."""
 
     sweep: SweepLike
     ego_pose: np.ndarray
     timestamp: float
     labels: FrameLabels
     map: MapLike
+    level: np.ndarray = field(default_factory=lambda: np.eye(4))

@@ -31,9 +31,11 @@ class ModelInputs:
     """What the network reads.
 
     rv_features:  (B, S, F, H, W) float32 per-point features of each sweep in its own capture view,
-                  zero where the pixel has no point; channels 0:3 own-frame xyz, 3:6 reference xyz.
+                  zero where the pixel has no point; channels 0:3 own-frame xyz, 3:6 reference xyz (in
+                  the reference's label frame, where boxes and the BEV grid are: docs/conventions.md).
     rv_valid:     (B, S, H, W) bool, the pixel has a point.
-    sweep_to_ref: (B, S, 4, 4) float32 sweep frame -> reference frame (identity for the last sweep).
+    sweep_to_ref: (B, S, 4, 4) float32 sweep's sensor frame -> reference's sensor frame (identity for
+                  the last sweep).
     map_raster:   (B, C_map, n_in, n_in) float32 map layers on the BEV input grid (then the signal
                   channel where ``config.signal_channel`` is on: C_map = ``config.map_inputs``).
     """

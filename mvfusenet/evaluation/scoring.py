@@ -15,6 +15,8 @@ from dataclasses import replace
 
 import numpy as np
 
+from simlidar.dataset import label_pose
+
 from ..detections import FrameDetections, GroundTruth
 from ..metrics import Evaluation, FlatDetections, FlatGroundTruth, evaluate_flat
 from ..tracking import FrameMotion, tracked_velocities
@@ -52,7 +54,8 @@ def dataset_ground_truth(dataset, frames: Sequence[int], roi_m: float, min_point
 
 
 def frame_motion(dataset, frames: Sequence[int]) -> FrameMotion:
-    """The sequence, timestamp and ego pose of dataset frames ``frames`` (ascending), reading only those."""
+    """The sequence, timestamp and label pose (the frame detections are in: ``Frame.label_pose``) of
+    dataset frames ``frames`` (ascending), reading only those."""
     index = np.asarray(frames, dtype=np.int64).reshape(-1)
     # the reader's own order: sequence by sequence, the manifest's frames_written of each
     ids = [int(s["index"]) for s in dataset.manifest["sequences"]]
@@ -60,7 +63,7 @@ def frame_motion(dataset, frames: Sequence[int]) -> FrameMotion:
     stamps, poses = np.empty(len(index)), np.empty((len(index), 4, 4))
     for k, i in enumerate(index):
         a = dataset.read(int(i), ("timestamp", "ego_pose"))
-        stamps[k], poses[k] = float(a["timestamp"]), a["ego_pose"]
+        stamps[k], poses[k] = float(a["timestamp"]), label_pose(a["ego_pose"], dataset.level)
     return FrameMotion(index=index, sequence=sequence_of[index], timestamp=stamps, ego_pose=poses)
 
 

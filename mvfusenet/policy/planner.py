@@ -9,7 +9,7 @@ from typing import ClassVar
 import numpy as np
 import torch
 
-from simlidar.dataset import FrameLabels
+from simlidar.dataset import FrameLabels, label_pose
 from simlidar.errors import InputError
 from simlidar.geometry import invert, pose_from_xyz_yaw, transform_points
 from simlidar.policies import Mission, Obstacles, RulePlanner
@@ -77,6 +77,7 @@ class ModelPlanner(RulePlanner):
                 f"this scenario's sensor {mission.sensor.name} has {rows} beams"
             )
         self.elevation = np.asarray(mission.sensor.elevation, dtype=np.float64)
+        self.level = mission.sensor.level  # the detections' frame is the sensor's level frame
         self.window.clear()
         super().reset(mission)
 
@@ -85,7 +86,7 @@ class ModelPlanner(RulePlanner):
         lidar = obs["lidar"]
         sweep = SweepArrays(xyz=obs["points"], valid=lidar[2] > 0.5, intensity=lidar[1])
         self.window.append(FrameArrays(sweep=sweep, ego_pose=obs["pose"], timestamp=float(info["time"]),
-                                       labels=FrameLabels.empty(), map=self.mission.map))  # fmt: skip
+                                       labels=FrameLabels.empty(), map=self.mission.map, level=self.level))  # fmt: skip
         e = info["ego"]
         if len(self.window) < self.window.maxlen:
             return Obstacles(np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros((0, 6, 2)), np.arange(1, 7) * 0.5)
@@ -93,7 +94,7 @@ class ModelPlanner(RulePlanner):
         dets = detect(self.model, inputs)[0]
         ego = pose_from_xyz_yaw(e.x, e.y, 0.0, e.yaw)
         return detections_to_obstacles(
-            dets, invert(ego) @ obs["pose"], self.model.config.sweep_period_s, self.min_score
+            dets, invert(ego) @ label_pose(obs["pose"], self.level), self.model.config.sweep_period_s, self.min_score
         )
 
     def act(self, obs, info) -> np.ndarray:

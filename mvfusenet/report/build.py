@@ -101,8 +101,8 @@ def write_report(
     for k in evenly_spaced(len(result.frames), frames)[: frames or 0]:
         index = result.frames[k]
         frame = dataset[index]
-        points = frame.sweep.xyz[frame.sweep.valid]
-        raster = frame.map.rasterize(frame.ego_pose, c.bev.roi_m, 0.25)
+        points = frame.level_xyz[frame.sweep.valid]  # where the boxes are
+        raster = frame.map.rasterize(frame.label_pose, c.bev.roi_m, 0.25)  # the boxes' frame
         layers = tuple(frame.map.layers)
         drivable_layer = layers.index("drivable_area") if "drivable_area" in layers else None
         drivable = raster[drivable_layer] if drivable_layer is not None else None

@@ -73,8 +73,10 @@ class _Reader:
 class FrameCache(Sequence[FrameArrays]):
     """The frames of one dataset (``FrameLike``, in dataset order), from a cache directory."""
 
-    def __init__(self, directory: Path, maps: dict[int, object]):
+    def __init__(self, directory: Path, maps: dict[int, object], level: np.ndarray | None = None):
         self.directory = Path(directory)
+        # the dataset's level <- sensor (its labels' frame), a function of the manifest the cache is keyed by
+        self.level = np.eye(4) if level is None else np.asarray(level, dtype=np.float64)
         self.meta = json.loads((self.directory / "meta.json").read_text(encoding="utf-8"))
         self._a = {p.stem: np.load(p, mmap_mode="r") for p in self.directory.glob("*.npy")}
         self._maps = maps
@@ -92,7 +94,7 @@ class FrameCache(Sequence[FrameArrays]):
         final = root / f"{key[:16]}-v{CACHE_VERSION}"
         maps = {s: dataset.map(s) for s in range(dataset.num_sequences)}
         if (final / "meta.json").is_file():
-            cache = cls(final, maps)
+            cache = cls(final, maps, dataset.level)
             if cache.meta.get("manifest_sha256") == key and cache.meta.get("version") == CACHE_VERSION:
                 return cache
         root.mkdir(parents=True, exist_ok=True)
@@ -107,7 +109,7 @@ class FrameCache(Sequence[FrameArrays]):
                     os.rename(tmp, final)
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
-        return cls(final, maps)
+        return cls(final, maps, dataset.level)
 
     @staticmethod
     def _build(dataset, out: Path, key: str, workers: int, progress) -> None:
@@ -180,4 +182,5 @@ class FrameCache(Sequence[FrameArrays]):
             timestamp=float(a["timestamp"][k]),
             labels=labels,
             map=self._maps[int(a["sequence"][k])],
+            level=self.level,
         )

@@ -71,8 +71,9 @@ def world_second_points(frame: Frame) -> tuple[np.ndarray, np.ndarray]:
 
 
 def world_boxes(frame: Frame) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Centres (N, 3), half sizes (N, 3) and rotations as xyzw quaternions about z (N, 4), world frame."""
-    boxes = transform_boxes(frame.ego_pose, np.asarray(frame.boxes, np.float64).reshape(-1, 7))
+    """Centres (N, 3), half sizes (N, 3) and rotations as xyzw quaternions about z (N, 4), world frame
+    (through the label frame, where boxes are upright: ``Frame.label_pose``)."""
+    boxes = transform_boxes(frame.label_pose, np.asarray(frame.boxes, np.float64).reshape(-1, 7))
     half = boxes[:, 3:6] / 2.0  # [l, w, h] lie along the box's own x, y, z
     yaw = boxes[:, 6]
     quat = np.zeros((len(boxes), 4))
@@ -104,7 +105,7 @@ def trajectory_strips(frame: Frame, which: str) -> tuple[list[np.ndarray], np.nd
     else:
         xy, valid = np.concatenate([centre, xy], axis=1), np.concatenate([here, valid], axis=1)
     z = np.broadcast_to(boxes[:, None, 2:3], (*xy.shape[:2], 1))
-    world = transform_points(frame.ego_pose, np.concatenate([xy, z], axis=-1))
+    world = transform_points(frame.label_pose, np.concatenate([xy, z], axis=-1))
     owner = np.flatnonzero(valid.sum(axis=1) >= 2)  # the centre alone is no line
     counts = valid[owner].sum(axis=1)
     strips = np.split(world[owner][valid[owner]].astype(np.float32), np.cumsum(counts)[:-1])

@@ -10,7 +10,7 @@ from mvfusenet.data import FrameArrays, FrameLike, SweepArrays, augment_frames
 from mvfusenet.evaluation.scoring import GROUND_TRUTH_ARRAYS
 from simlidar.dataset import LABEL_NAMES, SWEEP_NAMES, Frame, FrameLabels, LabelAccess
 
-_FRAME_FIELDS = ("sweep", "ego_pose", "timestamp", "labels", "map")
+_FRAME_FIELDS = ("sweep", "ego_pose", "timestamp", "labels", "map", "level")
 
 
 def test_the_labels_the_model_reads_are_schema_labels():
