@@ -45,13 +45,17 @@ REACH_MARGIN_M = 20.0
 
 def sensor_for(scenario: Scenario, sensor: str | Path | None = None) -> LidarSpec:
     """The scenario's sensor: its preset (or ``sensor``, a preset name or spec file in its place),
-    with the scenario's mounting where it gives one."""
+    with the scenario's mounting where it gives one (its position, its rotation or both; what it
+    leaves out stays the preset's)."""
     spec = load_spec(scenario.sensor.preset if sensor is None else sensor)
     mount = scenario.sensor.mount
     if mount.xyz is not None or mount.rpy is not None:
-        xyz = mount.xyz if mount.xyz is not None else tuple(spec.mount[:3, 3])
-        rpy = mount.rpy if mount.rpy is not None else (0.0, 0.0, 0.0)
-        spec = spec.with_overrides(mount=mount_pose(xyz, rpy))
+        pose = spec.mount.copy()
+        if mount.rpy is not None:
+            pose[:3, :3] = mount_pose((0.0, 0.0, 0.0), mount.rpy)[:3, :3]
+        if mount.xyz is not None:
+            pose[:3, 3] = mount.xyz
+        spec = spec.with_overrides(mount=pose)
     return spec
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import replace
+from importlib import resources
 
 import numpy as np
 import pytest
@@ -12,6 +13,7 @@ from simlidar import scenario as scenarios
 from simlidar.envs import DriveEnv, MetaAction
 from simlidar.generate import generate, make_plan
 from simlidar.scan import first_frame_step, sensor_for
+from simlidar.sensor.spec import rpy_matrix
 
 FRAMES = 12
 
@@ -58,6 +60,23 @@ def test_first_frame_step_and_the_scenario_sensor(tiny_scenario):
     scenario = scenarios.load(tiny_scenario)
     assert sensor_for(scenario).name == "hdl32e"
     assert sensor_for(scenario, "os1-64").name == "os1-64"
+
+
+def test_a_scenario_mount_keeps_what_it_leaves_out_of_the_presets(tmp_path, tiny_scenario):
+    # a preset file with nuScenes' LIDAR_TOP tilt (docs/sensor-presets.md), moved by the scenario
+    nuscenes_rpy = [0.0059, 0.0242, 0.0022]
+    preset = (resources.files("simlidar.sensor") / "presets" / "hdl32e.toml").read_text(encoding="utf-8")
+    (tmp_path / "tilted.toml").write_text(preset.replace("rpy = [0.0, 0.0, 0.0]", f"rpy = {nuscenes_rpy}"))
+    base = tiny_scenario.read_text().replace('preset = "hdl32e"', 'preset = "tilted.toml"')
+    for mount, rotation, position in (
+        ("xyz = [0.5, 0.0, 2.0]", rpy_matrix(*nuscenes_rpy), [0.5, 0.0, 2.0]),
+        ("rpy = [0.0, 0.03, 0.0]", rpy_matrix(0.0, 0.03, 0.0), [-0.346, 0.0, 1.84023]),
+    ):
+        (tmp_path / "s.toml").write_text(base + f"\n[sensor.mount]\n{mount}\n")
+        spec = sensor_for(scenarios.load(tmp_path / "s.toml"))
+        np.testing.assert_allclose(spec.mount[:3, :3], rotation, atol=1e-15)
+        np.testing.assert_allclose(spec.mount[:3, 3], position, atol=1e-15)
+        assert spec.tilted
 
 
 def test_episode_seed_option_is_checked(tiny_scenario, world_cache):
