@@ -176,7 +176,9 @@ class Dataset(Sequence[Frame]):
             known = " and ".join(f"v{v}" for v in READABLE_VERSIONS)
             raise DatasetError(f"{manifest_path}: format version {self.version!r}; this simlidar reads {known}")
         self.sensor = LidarSpec(**self.manifest["sensor"])
-        self.level = self.sensor.level  # level <- sensor: the labels' frame (identity for a level mount)
+        # level <- sensor, the labels' frame (docs/conventions.md): the identity for a level mount; a tilted
+        # dataset from before label_frame was labelled upright in its sensor frame, and reads as written
+        self.level = self.sensor.level if self.manifest.get("label_frame") == "level" else np.eye(4)
         self.level.setflags(write=False)
         # datasets from before weather (issue 17) were all clear
         self.weather = Weather(**self.manifest.get("weather", {"kind": "clear"}))

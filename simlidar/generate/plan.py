@@ -105,6 +105,8 @@ class GenerationPlan:
             "roi": self.scenario.roi,
             "sensor": spec_to_dict(spec),
             "sensor_from": "scenario" if self.sensor is None else "--sensor",
+            # a tilted sensor's boxes are in its level frame (docs/conventions.md); a level one's manifest is as before
+            **({"label_frame": "level"} if spec.tilted else {}),
             **weather,
             "sequences": [self._sequence_record(s) for s in self.sequences],
             "software": software_versions(),

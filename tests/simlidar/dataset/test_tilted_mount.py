@@ -1,5 +1,8 @@
 """A sensor mounted off level: boxes upright in its level frame, and its points inside them there."""
 
+import json
+import shutil
+
 import numpy as np
 import pytest
 
@@ -66,3 +69,14 @@ def test_trajectories_of_a_tilted_mount_follow_the_label_poses(tilted):
                     np.testing.assert_allclose(f.future[j, b - a - 1], centre, atol=1e-4)
                     compared += 1
     assert compared > 20
+
+
+def test_a_tilted_dataset_from_before_the_label_frame_reads_as_it_was_written(tilted, tmp_path):
+    assert tilted.manifest["label_frame"] == "level"
+    old = tmp_path / "old"
+    shutil.copytree(tilted.path, old)
+    manifest = json.loads((old / "manifest.json").read_text())
+    del manifest["label_frame"]  # what generate wrote before: boxes upright in the (tilted) sensor frame
+    (old / "manifest.json").write_text(json.dumps(manifest))
+    frame = dataset.open(old).labels(0)
+    assert np.array_equal(frame.level, np.eye(4)) and np.array_equal(frame.label_pose, frame.ego_pose)
