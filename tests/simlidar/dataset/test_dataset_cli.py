@@ -61,6 +61,7 @@ BAD = [
     (("density = 300.0", "density = -5.0"), "density"),
     (('route = "random"', 'route = ["no_such_edge", "nor_this"]'), "no_such_edge"),
     (('preset = "hdl32e"', 'preset = "hdl99"'), "hdl99"),
+    (('preset = "hdl32e"', 'preset = "hdl32e"\nmount = { rpy = [0.0, 0.2, 0.0] }'), "sensor.mount.rpy: pitch 11.5 deg"),
 ]
 
 
@@ -122,6 +123,19 @@ def test_generate_sensor_option_takes_a_spec_file_and_records_it(tmp_path, tiny_
     assert ds.manifest["sensor_from"] == "--sensor" and ds.sensor.name == "coarse32"
     assert ds[0].sweep.range.shape == (32, 256) and ds[0].sweep.valid.any()
     assert list(dataset.validate(out)) == []
+
+
+def test_generate_refuses_a_sensor_file_tilted_beyond_ten_degrees_before_writing(tmp_path, tiny_scenario, capsys):
+    from importlib.resources import files
+
+    text = (files("simlidar") / "sensor" / "presets" / "hdl32e.toml").read_text()
+    spec_file = tmp_path / "tilted.toml"
+    spec_file.write_text(text.replace("rpy = [0.0, 0.0, 0.0]", "rpy = [-0.19, 0.0, 0.0]"))
+    out = tmp_path / "none"
+    assert run(["generate", tiny_scenario, "--out", out, "--frames", 3, "--sensor", spec_file, "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and f"{spec_file}: 'mount.rpy': roll -10.9 deg is beyond ±10 deg" in err
+    assert not out.exists()
 
 
 def test_generate_refuses_an_unknown_sensor_before_writing(tmp_path, tiny_scenario, capsys):

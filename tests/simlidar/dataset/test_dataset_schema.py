@@ -49,7 +49,7 @@ def test_the_reader_gives_exactly_the_schema(sensor_dataset):
             assert a.check(arrays[a.name], h, w, n, s) is None, (i, a.name)
         frame = ds[i]
         assert [f.name for f in dataclasses.fields(Frame)] == [
-            "sweep", "ego_pose", "timestamp", "labels", "map", "sequence", "index_in_sequence", "self_return"
+            "sweep", "ego_pose", "timestamp", "labels", "map", "sequence", "index_in_sequence", "self_return", "level"
         ]  # fmt: skip
         assert isinstance(frame.labels, dataset.FrameLabels) and frame.labels.problems() == [] and len(frame) == n
         for a in schema.SWEEP:
