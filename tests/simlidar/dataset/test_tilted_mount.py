@@ -34,7 +34,7 @@ def _worst_excess(frame, xyz: np.ndarray) -> float:
 
 
 def test_the_level_frame_is_the_mounts_roll_and_pitch(tilted):
-    assert tilted.sensor.tilted
+    assert tilted.sensor.tilted and list(dataset.validate(tilted.path)) == []
     np.testing.assert_allclose(tilted.level[:3, :3], rpy_matrix(TILT_ROLL, TILT_PITCH, 0.0), atol=1e-12)
     frame = tilted.labels(0)
     # label frame -> world: the sensor's position, and z up (the vehicle is level on the road)
