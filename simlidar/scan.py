@@ -45,13 +45,17 @@ REACH_MARGIN_M = 20.0
 
 def sensor_for(scenario: Scenario, sensor: str | Path | None = None) -> LidarSpec:
     """The scenario's sensor: its preset (or ``sensor``, a preset name or spec file in its place),
-    with the scenario's mounting where it gives one."""
+    with the scenario's mounting where it gives one (its position, its rotation or both; what it
+    leaves out stays the preset's)."""
     spec = load_spec(scenario.sensor.preset if sensor is None else sensor)
     mount = scenario.sensor.mount
     if mount.xyz is not None or mount.rpy is not None:
-        xyz = mount.xyz if mount.xyz is not None else tuple(spec.mount[:3, 3])
-        rpy = mount.rpy if mount.rpy is not None else (0.0, 0.0, 0.0)
-        spec = spec.with_overrides(mount=mount_pose(xyz, rpy))
+        pose = spec.mount.copy()
+        if mount.rpy is not None:
+            pose[:3, :3] = mount_pose((0.0, 0.0, 0.0), mount.rpy)[:3, :3]
+        if mount.xyz is not None:
+            pose[:3, 3] = mount.xyz
+        spec = spec.with_overrides(mount=pose)
     return spec
 
 
@@ -201,8 +205,10 @@ class Scanner:
         if self.window.get(step + round(FUTURE_HORIZON / FRAME_PERIOD)) is None:
             raise ValueError(f"step {step}: its future is not pushed yet")
         sweep, motion, self_return = self.scan(step)
+        # Boxes are labelled upright in the sensor's level frame (docs/conventions.md); the points stay as fired.
+        label_pose = sweep.pose @ invert(self.spec.level) if self.spec.tilted else sweep.pose
         labels = frame_labels(
-            self.window, step, sweep.pose, self.roi, self._steps[step].size, sweep.instance, self.fine_types
+            self.window, step, label_pose, self.roi, self._steps[step].size, sweep.instance, self.fine_types
         )
         # the schema's frame arrays (simlidar.schema): the frame's own, the sweep's, the labels'
         arrays = {"timestamp": np.float64(sweep.timestamp), "ego_pose": sweep.pose, "sensor_motion": motion}
