@@ -281,6 +281,21 @@ def test_spider_and_random_networks(tmp_path, layout):
     assert s.network.layout.kind == layout.split('"')[1]
 
 
+def test_a_network_generated_again_in_the_process_has_the_bytes_netgenerate_writes(tmp_path, monkeypatch):
+    from simlidar.scenario import network
+
+    net = GeneratedNetwork(GridLayout(x_number=2, y_number=3))
+    monkeypatch.setattr(network, "_GENERATED", type(network._GENERATED)())
+    first = generate_network(net, 0, tmp_path / "a.net.xml").read_bytes()  # netgenerate runs
+    with monkeypatch.context() as m:
+        calls = []
+        m.setattr(network, "run_tool", lambda *a, **k: calls.append(a))
+        again = generate_network(net, 0, tmp_path / "b.net.xml").read_bytes()  # kept: no netgenerate
+    assert calls == [] and again == first
+    network._GENERATED.clear()
+    assert generate_network(net, 0, tmp_path / "c.net.xml").read_bytes() == first  # netgenerate again
+
+
 # -- closed-loop criteria and scripted events ------------------------------------------------
 
 CLOSED_LOOP = """
