@@ -208,5 +208,23 @@ class CitySweep:
 
 
 @pytest.fixture(scope="session")
+def local_ray(tmp_path_factory) -> Path:
+    """A local Ray of 2 CPUs, started once per process for every test that runs on Ray (they share the
+    xdist group "ray", so one worker starts it); yields the directory that arms simlidar.distributed._faults."""
+    ray = pytest.importorskip("ray")
+    from simlidar.distributed._faults import ENV
+
+    faults = tmp_path_factory.mktemp("faults")
+    ray.init(
+        num_cpus=2,
+        include_dashboard=False,
+        log_to_driver=False,
+        runtime_env={"env_vars": {ENV: str(faults)}},  # the workers' environment only, not this process's
+    )
+    yield faults
+    ray.shutdown()
+
+
+@pytest.fixture(scope="session")
 def city_sweep() -> CitySweep:
     return CitySweep()

@@ -1,27 +1,8 @@
-"""A local Ray of 2 CPUs for this package's tests (started once per module), and the tiny plan."""
+"""The tiny plan of this package's tests (their local Ray is tests/conftest.py's ``local_ray``)."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
-
-
-@pytest.fixture(scope="module")
-def local_ray(tmp_path_factory) -> Path:
-    """Ray for the module's tests; yields the directory that arms simlidar.distributed._faults."""
-    ray = pytest.importorskip("ray")
-    from simlidar.distributed._faults import ENV
-
-    faults = tmp_path_factory.mktemp("faults")
-    ray.init(
-        num_cpus=2,
-        include_dashboard=False,
-        log_to_driver=False,
-        runtime_env={"env_vars": {ENV: str(faults)}},  # the workers' environment only, not this process's
-    )
-    yield faults
-    ray.shutdown()
 
 
 @pytest.fixture(scope="session")

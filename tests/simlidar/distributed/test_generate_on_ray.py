@@ -35,11 +35,14 @@ def test_directory_output_is_byte_identical_to_a_local_run(local_ray, tmp_path, 
 
 
 def test_url_output_keeps_finished_sequences_after_a_failure_and_resumes_to_the_same_bytes(
-    local_ray, tmp_path, tiny_scenario, tiny_plan, world_cache, sensor_dataset
+    local_ray, tmp_path, tiny_scenario, tiny_plan, world_cache, sensor_dataset, monkeypatch
 ):
     from simlidar import cli
-    from simlidar.distributed import MAX_ATTEMPTS, SequencesFailed, generate_on_ray
+    from simlidar.distributed import SequencesFailed, _driver, generate_on_ray
     from simlidar.distributed._output import open_output
+
+    MAX_ATTEMPTS = 2  # of the driver's 3: every run is a fresh worker process (some 4 s), the logic is the same
+    monkeypatch.setattr(_driver, "MAX_ATTEMPTS", MAX_ATTEMPTS)
 
     out = tmp_path / "bucket" / "ds"
     url = out.as_uri()  # file://: the object-store path (staging on the worker, then upload)

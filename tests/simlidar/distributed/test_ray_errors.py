@@ -31,13 +31,14 @@ def test_unreachable_cluster_fails_fast_and_writes_nothing(tmp_path, tiny_plan, 
 
     from simlidar.distributed import generate_on_ray
 
+    had_ray = ray.is_initialized()  # the session's local Ray, on the xdist worker of the "ray" group
     for out in (tmp_path / "ds", (tmp_path / "url").as_uri()):
         start = time.monotonic()
         with pytest.raises(GenerationError, match=f"cannot reach the Ray cluster at {address}"):
             generate_on_ray(out, tiny_plan(), address=address)
         assert time.monotonic() - start < 10
     assert list(tmp_path.iterdir()) == []
-    assert not ray.is_initialized()
+    assert ray.is_initialized() == had_ray, "a failed connection leaves no Ray behind"
 
 
 def test_malformed_address_is_named(tmp_path, tiny_plan):
