@@ -131,10 +131,11 @@ class Scanner:
         reach = self.spec.max_range + REACH_MARGIN_M
         return np.linalg.norm(state.center[:, :2] - state.ego.center[:2], axis=1) <= reach
 
-    def push(self, state: TrafficState) -> ScannedStep:
-        """Take the next 0.1 s state (every one from the simulation's start, in order)."""
+    def push(self, state: TrafficState, meshes: bool = True) -> ScannedStep:
+        """Take the next 0.1 s state (every one from the simulation's start, in order). ``meshes=False``
+        keeps its tracks and no actor meshes: for a sensor that will not sweep it (an env without LiDAR)."""
         step = self.window.push(state)
-        near = self.in_reach(state)
+        near = self.in_reach(state) if meshes else np.zeros(len(state), bool)
         asset, size, pose = self.meshes(state, near)
         scanned = ScannedStep(step, self.window.get(step).tracks, asset, size, pose, near)
         self._steps[step] = scanned

@@ -153,7 +153,8 @@ def run_episode(
 
 def episode_env(episode: Scenario, policy, **env_kwargs) -> DriveEnv:
     """The env an episode of ``episode`` runs in: ground-truth objects on (the criteria read them), plus
-    what the policy asks of the observation (``policy.env_options``: a model needs the points)."""
+    what the policy asks of the observation (``policy.env_options``: a model needs the points, the oracle
+    and the careless policies no LiDAR at all)."""
     options = {"oracle_objects": True, **getattr(policy, "env_options", {}), **env_kwargs}
     return DriveEnv(episode, render_mode="rgb_array", **options)
 

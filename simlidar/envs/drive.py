@@ -90,6 +90,8 @@ class DriveEnv(gym.Env):
     - ``lidar`` (C, H, W): the sweep that ended at this step, channels range (m, 0 where no
       return), intensity [0, 1], valid {0, 1}, then with ``oracle_points`` class (Semantic id) and
       instance (track id). H x W is the sensor's (hdl32e: 32 x 2048 on the default scenario).
+      Absent with ``lidar=False``: nothing is swept (a policy that reads ground truth alone, like
+      the oracle planner, steps about twice as fast); everything else is the same, value for value.
     - ``points`` (H, W, 3), only with ``points=True``: each return in the sensor frame at the sweep's end.
     - ``ego`` (4,): speed (m/s), yaw rate (rad/s), longitudinal acceleration (m/s²), route progress (m).
     - ``pose`` (4, 4) float64: sensor -> world at the sweep's end (localisation).
@@ -161,9 +163,12 @@ class DriveEnv(gym.Env):
         replay: bool = False,
         threads: int = 1,
         cache_dir: str | Path | None = None,
+        lidar: bool = True,
     ) -> None:
         if action not in ("continuous", "meta"):
             raise ValueError(f"action must be 'continuous' or 'meta', got {action!r}")
+        if not lidar and (points or oracle_points):
+            raise ValueError("points and oracle_points are read from the sweep: they need lidar=True")
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
         self.scenario = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
@@ -178,7 +183,9 @@ class DriveEnv(gym.Env):
         self.time_limit_s = self.scenario.duration if time_limit_s is None else time_limit_s
         self.limits, self.weights = limits, reward
         self.render_mode = render_mode
+        self.lidar = lidar
         self._world_args = {"threads": threads, "ideal": ideal, "cache_dir": cache_dir, "replay": replay}
+        self._world_args["lidar"] = lidar
         self.world: ClosedLoopWorld | None = None
 
         self.sensor = spec = sensor_for(self.scenario)
@@ -191,7 +198,7 @@ class DriveEnv(gym.Env):
             hi[3], hi[4] = max(Semantic), _MAX_INSTANCE
         n = round(map_size_m / map_resolution_m)
         obs = {
-            "lidar": spaces.Box(lo, hi, dtype=np.float32),
+            **({"lidar": spaces.Box(lo, hi, dtype=np.float32)} if lidar else {}),
             "ego": spaces.Box(
                 np.array([0.0, -_MAX_YAW_RATE, -_MAX_ACCEL, 0.0], np.float32),
                 np.array([_MAX_SPEED, _MAX_YAW_RATE, _MAX_ACCEL, _MAX_PROGRESS], np.float32),
@@ -392,16 +399,20 @@ class DriveEnv(gym.Env):
     def _observation(self, snap: Snapshot) -> dict[str, np.ndarray]:
         state, sweep, r = snap.state, snap.sweep, self._readout
         space = self.observation_space
-        lidar = np.zeros(space["lidar"].shape, np.float32)
-        lidar[0], lidar[1], lidar[2] = sweep.range, sweep.intensity, sweep.valid
-        if self.oracle_points:
-            lidar[3], lidar[4] = sweep.label, np.minimum(sweep.instance, _MAX_INSTANCE)
+        obs = {}
+        if sweep is not None:
+            lidar = np.zeros(space["lidar"].shape, np.float32)
+            lidar[0], lidar[1], lidar[2] = sweep.range, sweep.intensity, sweep.valid
+            if self.oracle_points:
+                lidar[3], lidar[4] = sweep.label, np.minimum(sweep.instance, _MAX_INSTANCE)
+            obs["lidar"] = np.clip(lidar, space["lidar"].low, space["lidar"].high)
         ego_vec = np.array([r.speed, r.yaw_rate, r.accel, r.progress_m], np.float32)
         levelled = pose_from_xyz_yaw(state.ego.center[0], state.ego.center[1], 0.0, state.ego.yaw)
-        obs = {
-            "lidar": np.clip(lidar, space["lidar"].low, space["lidar"].high),
+        # the sensor's pose at the sweep's end, as the sweep has it (Scanner.scan), swept or not
+        pose = sweep.pose if sweep is not None else self.sensor.sensor_pose(state.ego.pose)
+        obs |= {
             "ego": np.clip(ego_vec, space["ego"].low, space["ego"].high),
-            "pose": np.clip(np.asarray(sweep.pose, np.float64), -_POSE_BOUND, _POSE_BOUND),
+            "pose": np.clip(np.asarray(pose, np.float64), -_POSE_BOUND, _POSE_BOUND),
             "map": self.world.map.rasterize(levelled, self.map_size_m, self.map_resolution_m),
         }
         if self.points:

@@ -88,7 +88,9 @@ def _static_parts(
 
 
 class ClosedLoopWorld:
-    """Network, static world, map and LiDAR of ``scenario``; :meth:`begin` starts an episode."""
+    """Network, static world, map and LiDAR of ``scenario``; :meth:`begin` starts an episode. With
+    ``lidar=False`` nothing is swept (snapshots carry no sweep, actors get no meshes): the traffic,
+    tracks and map are the same."""
 
     def __init__(
         self,
@@ -98,6 +100,7 @@ class ClosedLoopWorld:
         ideal: bool = False,
         cache_dir: str | Path | None = None,
         replay: bool = False,
+        lidar: bool = True,
     ) -> None:
         if scenario.mixture is not None:  # its seeds draw other networks: an env keeps one world
             families = ", ".join(f.scenario.name for f in scenario.mixture.families)
@@ -108,6 +111,7 @@ class ClosedLoopWorld:
         self.scenario = scenario
         self.ideal = ideal
         self.replay = replay
+        self.lidar = lidar
         self.network, mesh, self.map = _static_parts(scenario.network, scenario.seed, scenario.world, cache_dir)
         self.spec = sensor_for(scenario)
         self.scanner = Scanner(self.spec, mesh, scenario, ideal=ideal, threads=threads, cache_dir=cache_dir)
@@ -140,10 +144,10 @@ class ClosedLoopWorld:
         first = first_frame_step(self.inputs.warmup)
         if not self.replay:
             self.sim.advance_to(self.inputs.warmup)
-            self.scanner.push(self.sim.state())
+            self.scanner.push(self.sim.state(), meshes=self.lidar)
         while True:
             state = self.sim.step()
-            scanned = self.scanner.push(state)
+            scanned = self.scanner.push(state, meshes=self.lidar)
             if scanned.step >= first and state.ego is not None:
                 break
             if state.time >= self.inputs.warmup + _EGO_WAIT_S:
@@ -155,15 +159,15 @@ class ClosedLoopWorld:
         self.route = self._route_path(self.inputs.ego_route, state)
         self.route_lanes = RouteLanes.from_sumo(self.inputs.ego_route, state.ego.vclass)
         self.links, self.stop_line_m = self._stop_lines(self.inputs.ego_route, state.ego.vclass)
-        return self._snapshot(state, scanned.tracks, scan=True)
+        return self._snapshot(state, scanned.tracks)
 
-    def advance(self, scan: bool = True, merge: Callable[[TrafficState], TrafficState] | None = None) -> Snapshot:
+    def advance(self, merge: Callable[[TrafficState], TrafficState] | None = None) -> Snapshot:
         """SUMO's next 0.1 s (the caller has moved the ego), with the sweep over it. ``merge`` adds
         actors SUMO does not drive (scripted ones) to the state before it is scanned."""
         self.check_running()
         state = self.sim.step()
         state = merge(state) if merge is not None else state
-        return self._snapshot(state, self.scanner.push(state).tracks, scan)
+        return self._snapshot(state, self.scanner.push(state, meshes=self.lidar).tracks)
 
     def check_running(self) -> None:
         """Raise ``RuntimeError`` unless this world's episode holds SUMO (call before any libsumo command)."""
@@ -208,9 +212,10 @@ class ClosedLoopWorld:
         _inputs[episode] = inputs
         return inputs
 
-    def _snapshot(self, state: TrafficState, tracks: np.ndarray, scan: bool) -> Snapshot:
+    def _snapshot(self, state: TrafficState, tracks: np.ndarray) -> Snapshot:
         """The pushed ``state`` with the sweep that ended at it (the scanner's, as a dataset's frame has it)."""
-        sweep = self.scanner.sweep(round(state.time / FRAME_PERIOD))[0] if scan and state.ego is not None else None
+        scan = self.lidar and state.ego is not None
+        sweep = self.scanner.sweep(round(state.time / FRAME_PERIOD))[0] if scan else None
         return Snapshot(state, tracks, sweep)
 
     def _stop_lines(self, edges: tuple[str, ...], vclass: str) -> tuple[tuple[RouteLink, ...], np.ndarray]:

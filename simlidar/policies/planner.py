@@ -85,6 +85,11 @@ class RulePlanner:
         self.perceive = perceive
         self.name = name
 
+    @property
+    def env_options(self) -> dict[str, bool]:
+        """The oracle reads ground truth alone: its env makes no sweep (about twice as fast a step)."""
+        return {"lidar": False} if self.perceive is oracle_obstacles else {}
+
     def reset(self, mission: Mission) -> None:
         self.mission = mission
         self._last_accel = 0.0

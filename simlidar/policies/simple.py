@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import ClassVar
+
 import numpy as np
 
 from .base import Mission
@@ -14,6 +16,7 @@ class Idle:
     """No throttle, no brake, wheel straight: the ego rolls on at its initial speed."""
 
     name = "idle"
+    env_options: ClassVar[dict[str, bool]] = {"lidar": False}  # it reads nothing: no sweep to make
 
     def reset(self, mission: Mission) -> None:
         pass
@@ -26,6 +29,7 @@ class ConstantSpeed:
     """Follows the route (pure pursuit) at the speed limit, blind to traffic, signals and people."""
 
     name = "constant-speed"
+    env_options: ClassVar[dict[str, bool]] = {"lidar": False}  # it reads only its own state
 
     def reset(self, mission: Mission) -> None:
         self.mission = mission

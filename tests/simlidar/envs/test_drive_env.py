@@ -57,6 +57,44 @@ def test_the_same_seed_gives_the_same_episode():
         env.close()
 
 
+def _episode(env, seed=5, steps=12):
+    obs, info = env.reset(seed=seed)
+    trace = [(obs, 0.0, info)]
+    for k in range(steps):
+        obs, reward, _, _, info = env.step(np.array([0.5, 0.05 * np.sin(k)], np.float32))
+        trace.append((obs, reward, info))
+    return trace
+
+
+def test_without_the_lidar_an_episode_is_the_same_but_for_the_sweep():
+    swept, blind = (
+        DriveEnv("suite/stopped-vehicle", oracle_objects=True, lidar=on, render_mode="rgb_array")
+        for on in (True, False)
+    )
+    try:
+        with_lidar, without = _episode(swept), _episode(blind)
+        assert "lidar" not in blind.observation_space.spaces and set(swept.observation_space.spaces) - {"lidar"} == set(
+            blind.observation_space.spaces
+        )
+        for (a, reward_a, info_a), (b, reward_b, info_b) in zip(with_lidar, without, strict=True):
+            assert blind.observation_space.contains(b) and "lidar" in a
+            assert set(b) == set(a) - {"lidar"}
+            for key in b:  # the pose too: the sensor's at the sweep's end, without a sweep
+                np.testing.assert_array_equal(a[key], b[key], err_msg=key)
+            assert reward_a == reward_b and info_a.keys() == info_b.keys()
+            assert (
+                all(np.array_equal(info_a[k], info_b[k]) for k in info_a if k != "ego")
+                and info_a["ego"] == info_b["ego"]
+            )
+        picture = blind.render()  # the map, the route and the boxes, without points
+        assert picture.dtype == np.uint8 and picture.ndim == 3 and len(np.unique(picture.reshape(-1, 3), axis=0)) > 3
+    finally:
+        swept.close()
+        blind.close()
+    with pytest.raises(ValueError, match=r"points and oracle_points .* need lidar=True"):
+        DriveEnv("suite/stopped-vehicle", points=True, lidar=False)
+
+
 def test_a_scripted_collision_terminates_with_the_flag():
     env = DriveEnv("suite/stopped-vehicle")
     try:
