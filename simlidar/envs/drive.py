@@ -184,8 +184,9 @@ class DriveEnv(gym.Env):
         self.limits, self.weights = limits, reward
         self.render_mode = render_mode
         self.lidar = lidar
-        self._world_args = {"threads": threads, "ideal": ideal, "cache_dir": cache_dir, "replay": replay}
-        self._world_args["lidar"] = lidar
+        self._world_args = {
+            "threads": threads, "ideal": ideal, "cache_dir": cache_dir, "replay": replay, "lidar": lidar
+        }  # fmt: skip
         self.world: ClosedLoopWorld | None = None
 
         self.sensor = spec = sensor_for(self.scenario)
