@@ -24,6 +24,7 @@ from .ego_control import BicycleLimits, BicycleState, KinematicBicycle, MetaActi
 from .render import render_bev
 from .safety import min_time_to_collision
 from .scripted import EventPlayer
+from .sumo_actors import SumoActors
 from .world import ClosedLoopWorld, Snapshot
 
 __all__ = ["DriveEnv", "EgoReadout", "Reward"]
@@ -256,6 +257,7 @@ class DriveEnv(gym.Env):
         # swept event parameters drawn from the episode's seed (a scenario whose draws are made already has none)
         self._drawn = draw_events(self.scenario.events, episode_seed)
         self._events = EventPlayer(self._drawn.events, self.world.route, self.scenario.vtypes)
+        self._counterparts = SumoActors(self.world.sim)  # the scripted vehicles in SUMO, for its drivers to see
         self._snap = snap
         info = self._info(snap, collision=False, off_road=False, goal=False)
         info["event_params"] = dict(self._drawn.values)  # what this episode's swept parameters drew
@@ -272,7 +274,8 @@ class DriveEnv(gym.Env):
         r = self._readout
         t_next = self._snap.state.time - self._t0 + FRAME_PERIOD
         self._events.step(t_next, r.progress_m, r.speed)
-        snap = self.world.advance(merge=lambda s: self._events.merge(s, t_next))
+        self._counterparts.drive(self._events.actors, t_next)
+        snap = self.world.advance(merge=lambda s: self._events.merge(self._counterparts.hide(s), t_next))
         state = snap.state
         if state.ego is None:  # SUMO took the ego off the network (route end, teleport)
             self._snap = snap

@@ -175,6 +175,17 @@ class TrafficSim:
                 return
             yield self.step()
 
+    # -- vehicles the caller adds and removes (closed-loop scripted actors) -----------------------
+
+    def remove_vehicle(self, vid: str) -> None:
+        """Take vehicle ``vid`` out of the simulation now (its arrival is logged at the next step).
+
+        Its subscription goes first: libsumo 1.28 still evaluates a vehicle's subscription in the
+        step after ``vehicle.remove`` and raises "Vehicle 'vid' is not known" from ``simulationStep``.
+        """
+        libsumo.vehicle.unsubscribe(vid)
+        libsumo.vehicle.remove(vid)
+
     # -- one SUMO step: events ------------------------------------------------------------------
 
     def _sumo_step(self) -> None:
