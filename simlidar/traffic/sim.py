@@ -96,6 +96,9 @@ class TrafficSim:
         self._teleporting: set[str] = set()
         self._tracks: dict[str, _Track] = {}
         self._person_types: set[str] = set()
+        self._removed: list[
+            str
+        ] = []  # by remove_vehicle since the last step (SUMO lists them as arrived only sometimes)
         # --no-warnings: SUMO's warnings (teleports, emergency braking) are in the event log.
         libsumo.start(["sumo", "-c", str(inputs.config), "--no-warnings", "true", *sumo_args])
         _open = True
@@ -178,13 +181,14 @@ class TrafficSim:
     # -- vehicles the caller adds and removes (closed-loop scripted actors) -----------------------
 
     def remove_vehicle(self, vid: str) -> None:
-        """Take vehicle ``vid`` out of the simulation now (its arrival is logged at the next step).
+        """Take vehicle ``vid`` out of the simulation now; the next step logs its ARRIVE (detail "removed").
 
         Its subscription goes first: libsumo 1.28 still evaluates a vehicle's subscription in the
         step after ``vehicle.remove`` and raises "Vehicle 'vid' is not known" from ``simulationStep``.
         """
         libsumo.vehicle.unsubscribe(vid)
         libsumo.vehicle.remove(vid)
+        self._removed.append(vid)
 
     # -- one SUMO step: events ------------------------------------------------------------------
 
@@ -225,6 +229,10 @@ class TrafficSim:
             log.append(TrafficEvent(t, EventKind.ARRIVE, vid))
             if vid == self.inputs.ego_id:
                 self.ego_left = True
+        for vid in self._removed:
+            if self._tracks.pop(vid, None) is not None:  # (not if SUMO listed it as arrived above)
+                log.append(TrafficEvent(t, EventKind.ARRIVE, vid, detail="removed"))
+        self._removed.clear()
         for pid in r[_V.VAR_ARRIVED_PERSONS_IDS]:
             self._tracks.pop(pid, None)
             log.append(TrafficEvent(t, EventKind.ARRIVE, pid, "person"))
