@@ -3,10 +3,11 @@
 Every event becomes one or two *scripted actors* that the environment replays itself: each step
 they are added to the traffic state the LiDAR scans, the labels and the checks read (so they are
 seen, counted for collisions and time-to-collision, and listed among the ground-truth objects),
-at exactly the place and speed their script gives. They are not SUMO vehicles: SUMO's drivers do
-not react to them (the suite's event scenarios have no other traffic), which keeps each event
-exactly reproducible on any network and for any ego route; SUMO only ever moves real traffic.
-Paths are laid out from the ego's route (``at_m`` along it) when the event fires:
+at exactly the place and speed their script gives, on any network and for any ego route. SUMO's
+drivers see the scripted *vehicles* where their paths run along lanes: :mod:`simlidar.envs.sumo_actors`
+moves a SUMO counterpart of each along its script there, and SUMO's drivers brake for it and queue
+behind it; the labels still read the script. Pedestrians stay script-only (docs/closed-loop.md says
+why). Paths are laid out from the ego's route (``at_m`` along it) when the event fires:
 
 - cut-in: starts ``gap_m + 5`` m ahead of the ego in the lane beside it (3.2 m to ``side``) at
   ``speed_mps`` and merges into the ego's lane over 12 m, then keeps to the route.

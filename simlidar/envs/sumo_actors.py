@@ -9,7 +9,7 @@ replaces the route with the one edge it stands on and never lets it *arrive* at 
 the way the earlier attempt lost its vehicles, docs/closed-loop.md; bit 1: at the exact position,
 lateral offset included) and given the script's speed (``setSpeed``), with speed mode and lane
 change mode 0 (SUMO neither brakes it nor steers it). Followers on its lanes then see it as their
-leader, and drivers approaching a junction on its route see it as a foe.
+leader; its route runs on past junctions, as SUMO needs to show it to drivers crossing its way there.
 
 The labels, the LiDAR and the checks still read the script: :meth:`SumoActors.hide` takes the
 counterparts out of SUMO's state before the scripted actors are added to it, so each actor is listed
@@ -53,10 +53,10 @@ class LaneRun:
 
 
 def lane_run(actor: ScriptedActor) -> LaneRun | None:
-    """The first stretch (at least 5 m, sampled every metre) of ``actor``'s path whose every point lies
-    within half a lane's width of a lane its vClass may use, running its way (or inside a junction),
-    and whose edges follow one another through junctions; None if there is none. Reads the running
-    SUMO's network."""
+    """The first stretch of ``actor``'s path (sampled every metre) whose every point lies within half a
+    lane's width of a lane its vClass may use, running its way (or inside a junction), and whose edges
+    follow one another through junctions; None if there is none or it is under 5 m (a path across the
+    lanes). Reads the running SUMO's network."""
     path, vclass = actor.path, actor.vtype.vclass
     taken: list[float] = []  # arc lengths of the run's samples
     edges: list[str] = []
