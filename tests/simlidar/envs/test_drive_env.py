@@ -1,6 +1,7 @@
 """DriveEnv: Gymnasium's checker on every id, seeding, termination, bad actions, the vector env."""
 
 import gymnasium as gym
+import libsumo
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
@@ -38,21 +39,54 @@ def test_check_env_passes_for_every_registered_id(env_id):
 
 
 def test_the_same_seed_gives_the_same_episode():
+    # with background traffic and the stopped car in SUMO (its counterpart, simlidar.envs.sumo_actors)
     env = DriveEnv("suite/stopped-vehicle", oracle_objects=True)
     try:
         runs = []
         for _ in range(2):
             obs, _ = env.reset(seed=5)
             trace = [obs]
-            for k in range(12):
+            for k in range(24):  # the stopped car appears after 2.1 s (at_m 79.6, trigger 55 m before it)
                 obs, reward, *_ = env.step(np.array([0.5, 0.05 * np.sin(k)], np.float32))
                 trace.append({**obs, "reward": np.float64(reward)})
             runs.append(trace)
+            state = env.snapshot.state
+            assert "event-0" in libsumo.vehicle.getIDList() and list(state.ids).count("event-0") == 1
+            assert sum(i.startswith("car") for i in state.ids) >= 5  # SUMO's own cars
         for a, b in zip(*runs, strict=True):
             for key in a:
                 np.testing.assert_array_equal(a[key], b[key], err_msg=key)
         other, _ = env.reset(seed=6)
         assert not np.array_equal(other["lidar"], runs[0][0]["lidar"])  # another seed, another episode
+    finally:
+        env.close()
+
+
+def test_sumo_drivers_stop_behind_a_scripted_car_listed_once_where_its_script_puts_it():
+    # The ego on SUMO's own driver (meta actions, keep lane) meets the stopped car as SUMO's drivers do:
+    # were the car a ghost (labels only), SUMO would drive the ego into it.
+    env = DriveEnv("suite/stopped-vehicle", action="meta")
+    try:
+        _, info = env.reset(options={"episode_seed": 0})
+        at_m = info["event_params"]["events[0].at_m"]
+        where = env.world.route.point_at(at_m)
+        leaders, tracks = set(), set()
+        for _ in range(120):
+            _, _, terminated, truncated, info = env.step(int(MetaAction.KEEP_LANE))
+            assert not (terminated or truncated)
+            snap = env.snapshot
+            ids = list(snap.state.ids)
+            if "event-0" in ids:
+                assert ids.count("event-0") == 1  # the script's row; SUMO's counterpart is hidden
+                k = ids.index("event-0")
+                np.testing.assert_allclose(snap.state.center[k, :2], where, atol=0.02)  # it creeps 1 mm/s
+                tracks.add(int(snap.tracks[k]))
+                lead = libsumo.vehicle.getLeader(env.world.ego_id, 100.0)
+                leaders.add(lead[0] if lead else None)
+        assert leaders == {"event-0"} and len(tracks) == 1
+        assert info["ego"].speed < 0.05 and not info["collision"]
+        # at rest behind it: the two half lengths (2.25 m each) and SUMO's minGap (2.5 m) short of its centre
+        assert at_m - info["ego"].progress_m == pytest.approx(7.0, abs=0.3)
     finally:
         env.close()
 
