@@ -144,11 +144,12 @@ class SumoActors:
             libsumo.vehicle.setSpeed(vid, speed)  # what its followers see as its speed
 
     def _remove(self, vid: str, c: _Counterpart) -> None:
+        # SUMO never lets a counterpart arrive on its own: placed every step, it does not move itself, and
+        # keepRoute=3 holds it on its route's last lane even with its front past the end (a test shows it)
         c.done = True
-        if c.added and vid in self.present:
+        if vid in self.present:
             self.present.discard(vid)
-            if vid in libsumo.vehicle.getIDList():  # not if it reached its route's end in SUMO's last step
-                self.sim.remove_vehicle(vid)
+            self.sim.remove_vehicle(vid)
 
     def hide(self, state: TrafficState) -> TrafficState:
         """``state`` without the counterparts (the scripted actors stand for them, where the script says)."""

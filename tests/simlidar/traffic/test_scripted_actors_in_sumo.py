@@ -100,10 +100,21 @@ def test_counterparts_follow_lanes_only_and_leave_when_their_script_ends(probe):
         assert run is not None and run.edges == ("east", "beyond")
         assert run.s_from == 0.0 and run.s_to == pytest.approx(along.path.length)
         assert lane_run(across) is None
+        # off the end of "beyond", where the network ends
+        end = np.asarray(libsumo.lane.getShape("beyond_0"))[-1]
+        off_end = ScriptedActor(
+            "event-2", CAR, RoutePath.from_points(end + np.array([[-30.0, 0.0], [20.0, 0.0]])), 10.0, 0.0
+        )
+        assert lane_run(off_end).edges == ("beyond",)
         actors = SumoActors(sim)
-        states = _drive(sim, actors, [along, across], 12.0)
-        present = [("event-0" in s.ids, "event-1" in s.ids) for s in states]
+        states = _drive(sim, actors, [along, across, off_end], 12.0)
+        present = [tuple(i in s.ids for i in ("event-0", "event-1", "event-2")) for s in states]
+        gone_at = next(k for k, p in enumerate(present) if not p[2])
+        ends = [(e.kind, e.detail) for e in sim.events if e.actor_id == "event-2"]
     # event-0 in SUMO until its script ends (10 s), then removed (no "not known" from libsumo's next step)
     assert all(p[0] for p in present[:95]) and not any(p[0] for p in present[-5:])
     assert not any(p[1] for p in present)
     assert [e.kind for e in sim.events if e.actor_id == "event-0"] == [EventKind.DEPART, EventKind.ARRIVE]
+    # event-2 kept in SUMO with its front past the lane's end (from 2.8 s), removed when its centre leaves the lane
+    assert gone_at == 31 and not any(p[2] for p in present[gone_at:])
+    assert ends == [(EventKind.DEPART, ""), (EventKind.ARRIVE, "removed")]
