@@ -96,9 +96,8 @@ class TrafficSim:
         self._teleporting: set[str] = set()
         self._tracks: dict[str, _Track] = {}
         self._person_types: set[str] = set()
-        self._removed: list[
-            str
-        ] = []  # by remove_vehicle since the last step (SUMO lists them as arrived only sometimes)
+        # vehicles remove_vehicle took out since the last step: SUMO does not list them as arrived
+        self._removed: list[str] = []
         # --no-warnings: SUMO's warnings (teleports, emergency braking) are in the event log.
         libsumo.start(["sumo", "-c", str(inputs.config), "--no-warnings", "true", *sumo_args])
         _open = True
@@ -230,7 +229,7 @@ class TrafficSim:
             if vid == self.inputs.ego_id:
                 self.ego_left = True
         for vid in self._removed:
-            if self._tracks.pop(vid, None) is not None:  # (not if SUMO listed it as arrived above)
+            if self._tracks.pop(vid, None) is not None:
                 log.append(TrafficEvent(t, EventKind.ARRIVE, vid, detail="removed"))
         self._removed.clear()
         for pid in r[_V.VAR_ARRIVED_PERSONS_IDS]:
