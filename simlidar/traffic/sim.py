@@ -14,8 +14,9 @@ exactly on 0.0, 0.1, 0.2, ... s.
 
 The simulation only reads SUMO. Closed-loop environments will steer the ego between
 :meth:`TrafficSim.step` calls through libsumo's vehicle commands on ``inputs.ego_id`` (their own
-controller, outside this class); a run steered that way is no longer replayed by the recorded
-inputs, which is why generation never does it.
+controller, outside this class), and add and move their scripted vehicles the same way; they take
+them out with :meth:`TrafficSim.remove_vehicle`, which keeps the subscriptions consistent. A run
+steered that way is no longer replayed by the recorded inputs, which is why generation never does it.
 """
 
 from __future__ import annotations
