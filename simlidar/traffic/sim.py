@@ -14,8 +14,9 @@ exactly on 0.0, 0.1, 0.2, ... s.
 
 The simulation only reads SUMO. Closed-loop environments will steer the ego between
 :meth:`TrafficSim.step` calls through libsumo's vehicle commands on ``inputs.ego_id`` (their own
-controller, outside this class); a run steered that way is no longer replayed by the recorded
-inputs, which is why generation never does it.
+controller, outside this class), and add and move their scripted vehicles the same way; they take
+them out with :meth:`TrafficSim.remove_vehicle`, which keeps the subscriptions consistent. A run
+steered that way is no longer replayed by the recorded inputs, which is why generation never does it.
 """
 
 from __future__ import annotations
@@ -96,6 +97,8 @@ class TrafficSim:
         self._teleporting: set[str] = set()
         self._tracks: dict[str, _Track] = {}
         self._person_types: set[str] = set()
+        # vehicles remove_vehicle took out since the last step: SUMO does not list them as arrived
+        self._removed: list[str] = []
         # --no-warnings: SUMO's warnings (teleports, emergency braking) are in the event log.
         libsumo.start(["sumo", "-c", str(inputs.config), "--no-warnings", "true", *sumo_args])
         _open = True
@@ -175,6 +178,18 @@ class TrafficSim:
                 return
             yield self.step()
 
+    # -- vehicles the caller adds and removes (closed-loop scripted actors) -----------------------
+
+    def remove_vehicle(self, vid: str) -> None:
+        """Take vehicle ``vid`` out of the simulation now; the next step logs its ARRIVE (detail "removed").
+
+        Its subscription goes first: libsumo 1.28 still evaluates a vehicle's subscription in the
+        step after ``vehicle.remove`` and raises "Vehicle 'vid' is not known" from ``simulationStep``.
+        """
+        libsumo.vehicle.unsubscribe(vid)
+        libsumo.vehicle.remove(vid)
+        self._removed.append(vid)
+
     # -- one SUMO step: events ------------------------------------------------------------------
 
     def _sumo_step(self) -> None:
@@ -214,6 +229,10 @@ class TrafficSim:
             log.append(TrafficEvent(t, EventKind.ARRIVE, vid))
             if vid == self.inputs.ego_id:
                 self.ego_left = True
+        for vid in self._removed:
+            if self._tracks.pop(vid, None) is not None:
+                log.append(TrafficEvent(t, EventKind.ARRIVE, vid, detail="removed"))
+        self._removed.clear()
         for pid in r[_V.VAR_ARRIVED_PERSONS_IDS]:
             self._tracks.pop(pid, None)
             log.append(TrafficEvent(t, EventKind.ARRIVE, pid, "person"))
