@@ -39,6 +39,7 @@ from .sensor.returns import (
     EDGE_THRESHOLD,
     FOOTPRINT_CODES,
     RETURN_CODES,
+    edge_floor,
     footprint_subrays,
     pulse_length,
     uses_third_pass,
@@ -370,7 +371,7 @@ class SpinningLidar:
                     1.0 - spec.drop_probability, spec.min_range, spec.max_range, track.shift, track.r1, out.range,
                     out.intensity, out.xyz, out.valid, *out2.flat(), model.code, wkey, model.params, model.table,
                     RETURN_CODES[spec.returns], FOOTPRINT_CODES[spec.footprint], self._subray_offset,
-                    self._subray_weight, EDGE_THRESHOLD, pulse_length(spec),
+                    self._subray_weight, EDGE_THRESHOLD, edge_floor(spec), pulse_length(spec),
                 )  # fmt: skip
 
         pool = _pool(threads)

@@ -70,20 +70,23 @@ def _waveform_slope(x, sub_t, sub_a, order, g0, g1, pulse_length):
 
 
 @njit(**INLINE)
-def _jumps(a, d, b, threshold):
-    """Does range d between neighbours a and b (along a row or a column) sit at a jump? The second
-    difference a - 2d + b must exceed both ``threshold`` x d and half the neighbours' spread |a - b| / 2:
-    on a smooth surface, even the ground seen ever more obliquely, the second difference is a small part
-    of the first (about 0.14 of it for the ground 20 m out in os1-64's columns), at a silhouette it is
-    as large (one neighbour on the other surface)."""
+def _jumps(a, d, b, threshold, floor):
+    """Do ranges a, d, b of three consecutive pixels (along a row or a column) hold a jump? The second
+    difference |a - 2d + b| must exceed ``threshold`` x d, the ``floor`` (m) and a quarter of the spread
+    |a - b|: on a smooth surface, even the ground seen ever more obliquely, the second difference is a
+    small part of the first (about 0.14 of it for the ground 20 m out in os1-64's columns), at a
+    silhouette it is as large (one neighbour on the other surface); and a jump no larger than the range
+    noise mixes into an echo the central ray already gives to within that noise."""
     second = abs(a - 2.0 * d + b)
-    return second > threshold * d and second > 0.25 * abs(a - b)
+    return second > threshold * d and second > floor and second > 0.25 * abs(a - b)
 
 
 @njit(**INLINE)
-def _is_edge(dist, i, row, col, rows, width, threshold):
+def _is_edge(dist, i, row, col, rows, width, threshold, floor):
     """Do the central rays of pixel i's neighbours disagree with its own: a hit beside a miss, or a jump
-    in range along the row or the column (:func:`_jumps`)."""
+    in range along the row or the column (:func:`_jumps`). A first or last row has one neighbour in its
+    column: its column test is the one of the three rows nearest it (a one-sided difference would flag
+    every pixel of the row, the ground's bottom row included)."""
     d = float(dist[i])
     hit = math.isfinite(d)
     base = row * width
@@ -97,7 +100,13 @@ def _is_edge(dist, i, row, col, rows, width, threshold):
         return True
     if not hit:
         return False
-    return _jumps(left, d, right, threshold) or _jumps(up, d, down, threshold)
+    if _jumps(left, d, right, threshold, floor):
+        return True
+    if rows < 3:
+        return False
+    centre = min(max(row, 1), rows - 2) * width + col  # the middle of the three rows nearest this one
+    above, mid, below = float(dist[centre - width]), float(dist[centre]), float(dist[centre + width])
+    return _jumps(above, mid, below, threshold, floor)
 
 
 @njit(**JIT)
@@ -108,7 +117,7 @@ def return_rows(
     dist, label, reflect, cos_inc, instance, velocity, key, key2, noise_std, use_noise, use_intensity, use_drop,
     use_cut, attenuation, near_field, threshold, keep_scale, min_range, max_range, shift, r1,
     out_range, out_intensity, out_xyz, out_valid, out2_range, out2_intensity, out2_xyz, out2_label, out2_instance,
-    wcode, wkey, wparams, wtable, returns, footprint, sub_offset, sub_weight, edge_threshold, pulse_length,
+    wcode, wkey, wparams, wtable, returns, footprint, sub_offset, sub_weight, edge_threshold, edge_floor, pulse_length,
 ):  # fmt: skip
     """The third pass of a sweep whose sensor has a return mode other than strongest or a footprint
     (docs/returns.md): per pixel its echoes, the return(s) the mode reports, the effects and outputs.
@@ -151,6 +160,10 @@ def return_rows(
     sub_vel = np.empty((n_sub, 3))
     sub_order = np.empty(n_sub, np.int64)
     hit_vel = np.empty(3)
+    # the actors whose windows hold the row, then the pixel (in ``order``'s order, so that of two hits at
+    # the same range the same one wins): found once per row and per edge pixel, not per sub-ray and actor
+    row_actors = np.empty(order.size, np.int64)
+    pixel_actors = np.empty(order.size, np.int64)
     echo_r = np.empty(_MAX_ECHOES)
     echo_a = np.empty(_MAX_ECHOES)
     echo_refl = np.empty(_MAX_ECHOES)
@@ -173,11 +186,18 @@ def return_rows(
         for r_wait in range(max(row - 1, 0), min(row + 2, rows)):
             while not _atomics.is_published(done2, r_wait):
                 pass  # a neighbour row's actors are still being cast
+        n_row_actors = 0
+        if footprint != 0:
+            for oi in range(order.size):
+                k = order[oi]
+                if r_first[k] <= row < r_first[k] + nrow[k]:
+                    row_actors[n_row_actors] = k
+                    n_row_actors += 1
         for i in range(row * width, (row + 1) * width):
             col = i - row * width
             # -- the sub-rays' hits (only the central ray's away from edges) --
             count = 0
-            edge = footprint != 0 and _is_edge(dist, i, row, col, rows, width, edge_threshold)
+            edge = footprint != 0 and _is_edge(dist, i, row, col, rows, width, edge_threshold, edge_floor)
             d0 = float(dist[i])
             if math.isfinite(d0):
                 sub_t[0] = d0
@@ -197,6 +217,13 @@ def return_rows(
                 e2x, e2y, e2z = dy0 * e1z - dz0 * e1y, dz0 * e1x - dx0 * e1z, dx0 * e1y - dy0 * e1x
                 ox_w, oy_w, oz_w = origin_w[i, 0], origin_w[i, 1], origin_w[i, 2]
                 uu = float(u[i])
+                n_pixel_actors = 0
+                for oi in range(n_row_actors):
+                    k = row_actors[oi]
+                    # windows are one row wider when the footprint is on (lidar._plan_actors)
+                    if (col - j_first[k]) % width < ncol[k]:
+                        pixel_actors[n_pixel_actors] = k
+                        n_pixel_actors += 1
                 for s in range(1, n_sub):
                     a1, a2 = sub_offset[s, 0], sub_offset[s, 1]
                     x = dx0 + a1 * e1x + a2 * e2x
@@ -215,11 +242,8 @@ def return_rows(
                             hit_cos = abs(
                                 static_normals[f, 0] * x + static_normals[f, 1] * y + static_normals[f, 2] * z
                             )
-                    for oi in range(order.size):
-                        k = order[oi]
-                        # windows are one row wider when the footprint is on (lidar._plan_actors)
-                        if row < r_first[k] or row >= r_first[k] + nrow[k] or (col - j_first[k]) % width >= ncol[k]:
-                            continue
+                    for oi in range(n_pixel_actors):
+                        k = pixel_actors[oi]
                         lim = np.float32(best) if math.isfinite(best) else np.float32(np.inf)
                         if lim <= near[k]:
                             continue

@@ -17,9 +17,11 @@ from .weather import SPEED_OF_LIGHT
 __all__ = [
     "EDGE_THRESHOLD",
     "FOOTPRINT_CODES",
+    "RANGE_RESOLUTION",
     "RETURN_CODES",
     "RING_RADIUS",
     "SUBRAYS",
+    "edge_floor",
     "footprint_subrays",
     "pulse_length",
     "uses_third_pass",
@@ -33,6 +35,8 @@ FOOTPRINT_CODES = {mode: code for code, mode in enumerate(FOOTPRINT_MODES)}
 # 20 m out seen by os1-64's rows: a second difference of about 0.9 %); a silhouette jumps by the depth
 # behind it (20 cm at 20 m is caught).
 EDGE_THRESHOLD = 0.01
+# The floor under that (for a sensor with no range noise): Velodyne's packets give range in 2 mm units.
+RANGE_RESOLUTION = 2e-3
 # The footprint as HELIOS++ samples it with beamSampleQuality 2 (the central ray and floor(2 pi) = 6 on a
 # ring). The profile is taken flat over the footprint's disc (the datasheets' divergence is its full
 # angle), cut into 7 cells of equal area: the centre's out to radius 1/sqrt(7) of the footprint's, and six
@@ -52,6 +56,13 @@ def footprint_subrays(spec: LidarSpec) -> tuple[np.ndarray, np.ndarray]:
     offsets[1:, 0] = ring * np.cos(phi)
     offsets[1:, 1] = ring * np.sin(phi)
     return offsets, np.full(SUBRAYS, 1.0 / SUBRAYS)
+
+
+def edge_floor(spec: LidarSpec) -> float:
+    """The smallest jump in range (m) that makes a pixel an edge: a footprint across a smaller one returns
+    one echo between the two surfaces, within the jump of the central ray's range, so what it would change
+    the sensor's range noise already hides (or, for a noiseless sensor, its range granularity)."""
+    return max(spec.range_noise_std, RANGE_RESOLUTION)
 
 
 def pulse_length(spec: LidarSpec) -> float:

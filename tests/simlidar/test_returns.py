@@ -19,7 +19,7 @@ from simlidar.raycast import RayCaster
 from simlidar.scenes import box_mesh, quad
 from simlidar.sensor import Effects, LidarSpec, SpecError, load_spec
 from simlidar.sensor.effects import NEAR_FIELD_RANGE
-from simlidar.sensor.returns import EDGE_THRESHOLD, footprint_subrays, pulse_length
+from simlidar.sensor.returns import EDGE_THRESHOLD, edge_floor, footprint_subrays, pulse_length
 
 NO_NOISE = Effects(noise=False, drop=False, range_cut=False)
 POLE_ID = 7
@@ -72,7 +72,7 @@ def _reference(s: LidarSpec, pole_x: float, lidar: SpinningLidar):
         edge = hits[0] != hits[1] or hits[0] != hits[2]
         if not edge and hits[0]:
             second = abs(left - 2 * d + right)
-            edge = second > EDGE_THRESHOLD * d and second > 0.25 * abs(left - right)
+            edge = second > max(EDGE_THRESHOLD * d, edge_floor(s)) and second > 0.25 * abs(left - right)
         d0 = dirs[i].astype(np.float64)
         e1 = np.array([-d0[1], d0[0], 0.0]) / np.hypot(d0[0], d0[1])
         e2 = np.cross(d0, e1)
