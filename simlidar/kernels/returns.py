@@ -81,12 +81,16 @@ def _jumps(a, d, b, threshold, floor):
     return second > threshold * d and second > floor and second > 0.25 * abs(a - b)
 
 
+_NO_EDGE, _FULL_EDGE = 0, 2  # _edge_kind's answers besides the column jumps' sides, -1 (below) and 1 (above)
+
+
 @njit(**INLINE)
-def _is_edge(dist, i, row, col, rows, width, threshold, floor):
-    """Do the central rays of pixel i's neighbours disagree with its own: a hit beside a miss, or a jump
-    in range along the row or the column (:func:`_jumps`). A first or last row has one neighbour in its
-    column: its column test is the one of the three rows nearest it (a one-sided difference would flag
-    every pixel of the row, the ground's bottom row included)."""
+def _edge_kind(dist, i, row, col, rows, width, threshold, floor):
+    """Do the central rays of pixel i's neighbours disagree with its own? 0: no; 2: a hit beside a miss,
+    or a jump in range along the row (:func:`_jumps`); -1 or 1: a jump along the column only, toward the
+    row below (-1) or above (1), whichever differs more from the pixel. A first or last row has one
+    neighbour in its column: its column test is the one of the three rows nearest it (a one-sided
+    difference would flag every pixel of the row, the ground's bottom row included)."""
     d = float(dist[i])
     hit = math.isfinite(d)
     base = row * width
@@ -95,18 +99,20 @@ def _is_edge(dist, i, row, col, rows, width, threshold, floor):
     up = float(dist[i - width]) if row > 0 else d
     down = float(dist[i + width]) if row < rows - 1 else d
     if math.isfinite(left) != hit or math.isfinite(right) != hit:
-        return True
+        return _FULL_EDGE
     if math.isfinite(up) != hit or math.isfinite(down) != hit:
-        return True
+        return _FULL_EDGE
     if not hit:
-        return False
+        return _NO_EDGE
     if _jumps(left, d, right, threshold, floor):
-        return True
+        return _FULL_EDGE
     if rows < 3:
-        return False
+        return _NO_EDGE
     centre = min(max(row, 1), rows - 2) * width + col  # the middle of the three rows nearest this one
     above, mid, below = float(dist[centre - width]), float(dist[centre]), float(dist[centre + width])
-    return _jumps(above, mid, below, threshold, floor)
+    if not _jumps(above, mid, below, threshold, floor):
+        return _NO_EDGE
+    return -1 if abs(down - d) >= abs(up - d) else 1
 
 
 @njit(**JIT)
@@ -197,7 +203,8 @@ def return_rows(
             col = i - row * width
             # -- the sub-rays' hits (only the central ray's away from edges) --
             count = 0
-            edge = footprint != 0 and _is_edge(dist, i, row, col, rows, width, edge_threshold, edge_floor)
+            kind = _edge_kind(dist, i, row, col, rows, width, edge_threshold, edge_floor) if footprint != 0 else 0
+            edge = kind != _NO_EDGE
             d0 = float(dist[i])
             if math.isfinite(d0):
                 sub_t[0] = d0
@@ -224,74 +231,104 @@ def return_rows(
                     if (col - j_first[k]) % width < ncol[k]:
                         pixel_actors[n_pixel_actors] = k
                         n_pixel_actors += 1
-                for s in range(1, n_sub):
-                    a1, a2 = sub_offset[s, 0], sub_offset[s, 1]
-                    x = dx0 + a1 * e1x + a2 * e2x
-                    y = dy0 + a1 * e1y + a2 * e2y
-                    z = dz0 + a1 * e1z + a2 * e2z
-                    norm = math.sqrt(x * x + y * y + z * z)
-                    x, y, z = np.float32(x / norm), np.float32(y / norm), np.float32(z / norm)
-                    best = math.inf
-                    hit_label, hit_refl, hit_cos, hit_inst = np.uint8(0), 0.0, 0.0, np.int32(0)
-                    vx, vy, vz = 0.0, 0.0, 0.0
-                    if scene != 0:
-                        t, f = embree.intersect(isect, scene, address, ox_w, oy_w, oz_w, x, y, z, far)
-                        if f >= 0:
-                            best = float(t)
-                            hit_label, hit_refl = static_semantic[f], float(static_reflect[f])
-                            hit_cos = abs(
-                                static_normals[f, 0] * x + static_normals[f, 1] * y + static_normals[f, 2] * z
-                            )
-                    for oi in range(n_pixel_actors):
-                        k = pixel_actors[oi]
-                        lim = np.float32(best) if math.isfinite(best) else np.float32(np.inf)
-                        if lim <= near[k]:
+                # A jump along the column only: the sub-rays on its side are cast first, and if each hits
+                # where the pixel's own surface, extended from its other neighbour in the column, lies
+                # (within the edge test's tolerance), the boundary is not in the footprint: a straight one
+                # that crosses it but passes no row neighbour runs close to the row (os1-64: within 16 deg),
+                # so those sub-rays lie nearest it. The pixel is then its central ray, as away from edges.
+                probing = kind != _FULL_EDGE
+                crossed = False
+                slope = 0.0  # the pixel's surface: range per tangent across the beam, toward the jump
+                other = i + width if kind > 0 else i - width  # the neighbour on the far side from the jump
+                if probing and 0 <= other < dist.size:
+                    gap = math.sqrt(
+                        (dirs_w[other, 0] - dx0) ** 2 + (dirs_w[other, 1] - dy0) ** 2 + (dirs_w[other, 2] - dz0) ** 2
+                    )
+                    slope = (d0 - float(dist[other])) / gap
+                tolerance = max(edge_threshold * d0, edge_floor)
+                for phase in range(2):
+                    if phase == 1 and not (probing and crossed):
+                        break
+                    for s in range(1, n_sub):
+                        if probing and (sub_offset[s, 1] * kind > 0.0) != (phase == 0):
                             continue
-                        ox, oy, oz = uu * e[k, 0] - b_vec[k, 0], uu * e[k, 1] - b_vec[k, 1], uu * e[k, 2] - b_vec[k, 2]
-                        dx = rt[k, 0, 0] * x + rt[k, 0, 1] * y + rt[k, 0, 2] * z
-                        dy = rt[k, 1, 0] * x + rt[k, 1, 1] * y + rt[k, 1, 2] * z
-                        dz = rt[k, 2, 0] * x + rt[k, 2, 1] * y + rt[k, 2, 2] * z
-                        if angle[k] != 0.0:
-                            kx, ky, kz = axis[k, 0], axis[k, 1], axis[k, 2]
-                            c, sn = cos_sin(-uu * angle[k])
-                            kd = (kx * ox + ky * oy + kz * oz) * (1.0 - c)
+                        a1, a2 = sub_offset[s, 0], sub_offset[s, 1]
+                        x = dx0 + a1 * e1x + a2 * e2x
+                        y = dy0 + a1 * e1y + a2 * e2y
+                        z = dz0 + a1 * e1z + a2 * e2z
+                        norm = math.sqrt(x * x + y * y + z * z)
+                        x, y, z = np.float32(x / norm), np.float32(y / norm), np.float32(z / norm)
+                        best = math.inf
+                        hit_label, hit_refl, hit_cos, hit_inst = np.uint8(0), 0.0, 0.0, np.int32(0)
+                        vx, vy, vz = 0.0, 0.0, 0.0
+                        if scene != 0:
+                            t, f = embree.intersect(isect, scene, address, ox_w, oy_w, oz_w, x, y, z, far)
+                            if f >= 0:
+                                best = float(t)
+                                hit_label, hit_refl = static_semantic[f], float(static_reflect[f])
+                                hit_cos = abs(
+                                    static_normals[f, 0] * x + static_normals[f, 1] * y + static_normals[f, 2] * z
+                                )
+                        for oi in range(n_pixel_actors):
+                            k = pixel_actors[oi]
+                            lim = np.float32(best) if math.isfinite(best) else np.float32(np.inf)
+                            if lim <= near[k]:
+                                continue
                             ox, oy, oz = (
-                                ox * c + (ky * oz - kz * oy) * sn + kx * kd,
-                                oy * c + (kz * ox - kx * oz) * sn + ky * kd,
-                                oz * c + (kx * oy - ky * ox) * sn + kz * kd,
+                                uu * e[k, 0] - b_vec[k, 0],
+                                uu * e[k, 1] - b_vec[k, 1],
+                                uu * e[k, 2] - b_vec[k, 2],
                             )
-                            kd = (kx * dx + ky * dy + kz * dz) * (1.0 - c)
-                            dx, dy, dz = (
-                                dx * c + (ky * dz - kz * dy) * sn + kx * kd,
-                                dy * c + (kz * dx - kx * dz) * sn + ky * kd,
-                                dz * c + (kx * dy - ky * dx) * sn + kz * kd,
-                            )
-                        lo_x, lo_y, lo_z = box_lo[k, 0], box_lo[k, 1], box_lo[k, 2]
-                        if not meets_box(ox, oy, oz, dx, dy, dz, lo_x, lo_y, lo_z, box_hi[k, 0], box_hi[k, 1],
-                                          box_hi[k, 2], lim):  # fmt: skip
-                            continue
-                        ox, oy, oz = np.float32(ox), np.float32(oy), np.float32(oz)
-                        dx, dy, dz = np.float32(dx), np.float32(dy), np.float32(dz)
-                        t, f = embree.intersect(isect, scenes[asset[k]], address, ox, oy, oz, dx, dy, dz, lim)
-                        if f < 0 or not t < lim:
-                            continue
-                        g = face_offset[asset[k]] + f
-                        best = float(t)
-                        hit_label, hit_refl, hit_inst = semantic[g], float(reflectivity[g]), instance_ids[k]
-                        hit_cos = abs(normals[g, 0] * dx + normals[g, 1] * dy + normals[g, 2] * dz)
-                        bx, by, bz = float(ox) + best * dx, float(oy) + best * dy, float(oz) + best * dz
-                        for j in range(3):
-                            end = rot1[k, j, 0] * bx + rot1[k, j, 1] * by + rot1[k, j, 2] * bz + pos1[k, j]
-                            start = rot0[k, j, 0] * bx + rot0[k, j, 1] * by + rot0[k, j, 2] * bz + pos0[k, j]
-                            hit_vel[j] = (end - start) / period
-                        vx, vy, vz = hit_vel[0], hit_vel[1], hit_vel[2]
-                    if math.isfinite(best):
-                        sub_t[count] = best
-                        sub_refl[count], sub_cos[count] = hit_refl, hit_cos
-                        sub_label[count], sub_inst[count] = hit_label, hit_inst
-                        sub_vel[count, 0], sub_vel[count, 1], sub_vel[count, 2] = vx, vy, vz
-                        sub_w[count] = sub_weight[s]
-                        count += 1
+                            dx = rt[k, 0, 0] * x + rt[k, 0, 1] * y + rt[k, 0, 2] * z
+                            dy = rt[k, 1, 0] * x + rt[k, 1, 1] * y + rt[k, 1, 2] * z
+                            dz = rt[k, 2, 0] * x + rt[k, 2, 1] * y + rt[k, 2, 2] * z
+                            if angle[k] != 0.0:
+                                kx, ky, kz = axis[k, 0], axis[k, 1], axis[k, 2]
+                                c, sn = cos_sin(-uu * angle[k])
+                                kd = (kx * ox + ky * oy + kz * oz) * (1.0 - c)
+                                ox, oy, oz = (
+                                    ox * c + (ky * oz - kz * oy) * sn + kx * kd,
+                                    oy * c + (kz * ox - kx * oz) * sn + ky * kd,
+                                    oz * c + (kx * oy - ky * ox) * sn + kz * kd,
+                                )
+                                kd = (kx * dx + ky * dy + kz * dz) * (1.0 - c)
+                                dx, dy, dz = (
+                                    dx * c + (ky * dz - kz * dy) * sn + kx * kd,
+                                    dy * c + (kz * dx - kx * dz) * sn + ky * kd,
+                                    dz * c + (kx * dy - ky * dx) * sn + kz * kd,
+                                )
+                            lo_x, lo_y, lo_z = box_lo[k, 0], box_lo[k, 1], box_lo[k, 2]
+                            if not meets_box(ox, oy, oz, dx, dy, dz, lo_x, lo_y, lo_z, box_hi[k, 0], box_hi[k, 1],
+                                              box_hi[k, 2], lim):  # fmt: skip
+                                continue
+                            ox, oy, oz = np.float32(ox), np.float32(oy), np.float32(oz)
+                            dx, dy, dz = np.float32(dx), np.float32(dy), np.float32(dz)
+                            t, f = embree.intersect(isect, scenes[asset[k]], address, ox, oy, oz, dx, dy, dz, lim)
+                            if f < 0 or not t < lim:
+                                continue
+                            g = face_offset[asset[k]] + f
+                            best = float(t)
+                            hit_label, hit_refl, hit_inst = semantic[g], float(reflectivity[g]), instance_ids[k]
+                            hit_cos = abs(normals[g, 0] * dx + normals[g, 1] * dy + normals[g, 2] * dz)
+                            bx, by, bz = float(ox) + best * dx, float(oy) + best * dy, float(oz) + best * dz
+                            for j in range(3):
+                                end = rot1[k, j, 0] * bx + rot1[k, j, 1] * by + rot1[k, j, 2] * bz + pos1[k, j]
+                                start = rot0[k, j, 0] * bx + rot0[k, j, 1] * by + rot0[k, j, 2] * bz + pos0[k, j]
+                                hit_vel[j] = (end - start) / period
+                            vx, vy, vz = hit_vel[0], hit_vel[1], hit_vel[2]
+                        if probing and phase == 0:
+                            expected = d0 + slope * abs(sub_offset[s, 1])
+                            crossed = crossed or not abs(best - expected) <= tolerance  # so does a miss
+                        if math.isfinite(best):
+                            sub_t[count] = best
+                            sub_refl[count], sub_cos[count] = hit_refl, hit_cos
+                            sub_label[count], sub_inst[count] = hit_label, hit_inst
+                            sub_vel[count, 0], sub_vel[count, 1], sub_vel[count, 2] = vx, vy, vz
+                            sub_w[count] = sub_weight[s]
+                            count += 1
+                if probing and not crossed:
+                    edge = False
+                    count = 1
             # -- each sub-ray's returned power (finish_pixels' law, times its share of the beam) --
             nearest = math.inf
             for m in range(count):

@@ -53,53 +53,105 @@ def _engine(s: LidarSpec, pole_x: float):
 
 
 def _reference(s: LidarSpec, pole_x: float, lidar: SpinningLidar):
-    """Every pixel's echoes the plain way: its sub-rays cast one by one against one BVH of the wall and the
-    pole, each hit's pulse summed on a 0.5 mm grid, the grid's local maxima the echoes (range, height,
-    label, instance of the largest contribution there); the edge test on the central ranges in Python."""
+    """The pole scene's echoes per pixel the plain way (:func:`_reference_echoes`), against one BVH of the
+    wall and the pole."""
     wall, pole, pose = _scene(pole_x)
-    merged = LabelledMesh.concatenate([wall, pole.transformed(pose)])
-    n_wall = wall.num_faces
+    return _reference_echoes(s, LabelledMesh.concatenate([wall, pole.transformed(pose)]), wall.num_faces, lidar)
+
+
+def _jump(a, d, b, floor):
+    second = abs(a - 2 * d + b)
+    return second > max(EDGE_THRESHOLD * d, floor) and second > 0.25 * abs(a - b)
+
+
+def _edge_kind(central, r, c, floor):
+    """docs/returns.md's edge test on the central ranges (H, W): 0 none, 2 a hit beside a miss or a jump
+    along the row, -1 / 1 a jump along the column only, toward the row below / above."""
+    h, w = central.shape
+    d = central[r, c]
+    left, right = central[r, (c - 1) % w], central[r, (c + 1) % w]
+    up = central[r - 1, c] if r > 0 else d
+    down = central[r + 1, c] if r < h - 1 else d
+    if any(np.isfinite(x) != np.isfinite(d) for x in (left, right, up, down)):
+        return 2
+    if not np.isfinite(d):
+        return 0
+    if _jump(left, d, right, floor):
+        return 2
+    if h < 3:
+        return 0
+    m = min(max(r, 1), h - 2)  # a first or last row: the three rows nearest it
+    if not _jump(central[m - 1, c], central[m, c], central[m + 1, c], floor):
+        return 0
+    return -1 if abs(down - d) >= abs(up - d) else 1
+
+
+def _reference_echoes(s: LidarSpec, merged: LabelledMesh, n_static: int, lidar: SpinningLidar):
+    """Every pixel's echoes the plain way: its sub-rays cast one by one against one BVH of the scene, each
+    hit's pulse summed on a 0.5 mm grid, the grid's local maxima the echoes (range, height, whether the
+    largest contribution there came from a face past ``n_static``); the edge test in Python. At a jump
+    along the column only, the sub-rays on the jump's side are cast first; where each lands within the
+    edge test's tolerance of the pixel's surface extended from its other column neighbour, the pixel is its
+    central ray."""
     caster = RayCaster(merged, lidar.static.origin, threads=1)
     origins, dirs = lidar.rays(np.eye(4), np.eye(4))
     offsets, weights = footprint_subrays(s)
     big_l = pulse_length(s)
-    w = s.columns
-    central = np.array([caster.cast(origins[i : i + 1], dirs[i : i + 1])[0][0] for i in range(w)], np.float64)
-    echoes = []
-    for i in range(w):
-        d, left, right = central[i], central[(i - 1) % w], central[(i + 1) % w]
-        hits = [np.isfinite(x) for x in (d, left, right)]
-        edge = hits[0] != hits[1] or hits[0] != hits[2]
-        if not edge and hits[0]:
-            second = abs(left - 2 * d + right)
-            edge = second > max(EDGE_THRESHOLD * d, edge_floor(s)) and second > 0.25 * abs(left - right)
+    h, w = s.shape
+    floor = edge_floor(s)
+    central = np.array([caster.cast(origins[i : i + 1], dirs[i : i + 1])[0][0] for i in range(h * w)], np.float64)
+    grid2d = central.reshape(h, w)
+
+    def cast(i, j):
         d0 = dirs[i].astype(np.float64)
         e1 = np.array([-d0[1], d0[0], 0.0]) / np.hypot(d0[0], d0[1])
-        e2 = np.cross(d0, e1)
-        subs = []
-        for j in range(len(weights) if edge else 1):
-            v = d0 + offsets[j, 0] * e1 + offsets[j, 1] * e2
-            v = (v / np.linalg.norm(v)).astype(np.float32)
-            t, f = caster.cast(origins[i : i + 1], v[None])
-            if f[0] < 0:
-                continue
-            cos = abs(float(caster.normals[f[0]] @ v))
-            law = merged.reflectivity[f[0]] * cos * (NEAR_FIELD_RANGE / max(t[0], NEAR_FIELD_RANGE)) ** 2
-            subs.append((float(t[0]), (weights[j] if edge else 1.0) * law, int(f[0] >= n_wall)))
-        if not subs:
+        v = d0 + offsets[j, 0] * e1 + offsets[j, 1] * np.cross(d0, e1)
+        v = (v / np.linalg.norm(v)).astype(np.float32)
+        t, f = caster.cast(origins[i : i + 1], v[None])
+        if f[0] < 0:
+            return None
+        cos = abs(float(caster.normals[f[0]] @ v))
+        law = merged.reflectivity[f[0]] * cos * (NEAR_FIELD_RANGE / max(t[0], NEAR_FIELD_RANGE)) ** 2
+        return float(t[0]), weights[j] * law, int(f[0] >= n_static)
+
+    echoes = []
+    for i in range(h * w):
+        r, c = divmod(i, w)
+        kind = _edge_kind(grid2d, r, c, floor)
+        d = central[i]
+        subs = list(range(1, len(weights))) if kind else []
+        if kind in (-1, 1):
+            other = i + w if kind > 0 else i - w
+            slope = 0.0
+            if 0 <= other < h * w:
+                slope = (d - central[other]) / np.linalg.norm(dirs[other].astype(np.float64) - dirs[i])
+            side = [j for j in subs if offsets[j, 1] * kind > 0]
+            hits = [cast(i, j) for j in side]
+            expected = [d + slope * abs(offsets[j, 1]) for j in side]
+            tolerance = max(EDGE_THRESHOLD * d, floor)
+            if all(x is not None and abs(x[0] - e) <= tolerance for x, e in zip(hits, expected, strict=True)):
+                kind, subs = 0, []
+        if not np.isfinite(d) and not kind:
             echoes.append([])
             continue
-        r = np.array([x[0] for x in subs])
-        a = np.array([x[1] for x in subs])
-        if not edge:
-            echoes.append([(r[0], a[0], subs[0][2])])
+        if not kind:
+            f = caster.cast(origins[i : i + 1], dirs[i : i + 1])[1][0]
+            cos = abs(float(caster.normals[f] @ dirs[i]))
+            law = merged.reflectivity[f] * cos * (NEAR_FIELD_RANGE / max(d, NEAR_FIELD_RANGE)) ** 2
+            echoes.append([(d, law, int(f >= n_static))])
             continue
-        grid = np.arange(r.min() - big_l, r.max() + big_l, 5e-4)
-        y = grid[:, None] - r[None, :]
-        pulses = np.where(np.abs(y) < big_l / 2, np.cos(np.pi * y / big_l) ** 2, 0.0) * a
+        found = [x for x in [cast(i, 0)] + [cast(i, j) for j in subs] if x is not None]
+        if not found:
+            echoes.append([])
+            continue
+        r_ = np.array([x[0] for x in found])
+        a_ = np.array([x[1] for x in found])
+        grid = np.arange(r_.min() - big_l, r_.max() + big_l, 5e-4)
+        y = grid[:, None] - r_[None, :]
+        pulses = np.where(np.abs(y) < big_l / 2, np.cos(np.pi * y / big_l) ** 2, 0.0) * a_
         wave = pulses.sum(axis=1)
         peak = np.flatnonzero((wave[1:-1] > 0) & (wave[1:-1] >= wave[:-2]) & (wave[1:-1] > wave[2:])) + 1
-        echoes.append([(grid[k], wave[k], subs[int(np.argmax(pulses[k]))][2]) for k in peak])
+        echoes.append([(grid[k], wave[k], found[int(np.argmax(pulses[k]))][2]) for k in peak])
     return echoes
 
 
@@ -179,6 +231,38 @@ def test_a_box_edge_gives_dual_returns_only_at_its_silhouette():
     # every second return lies next to one of the box's two silhouette edges, and both edges have one
     assert all(min(abs(c - edges)) <= 1 for c in cols)
     assert all(min(abs(e - cols)) <= 1 for e in edges)
+
+
+def test_a_horizontal_edge_casts_the_footprint_only_where_it_holds_the_edge():
+    # rows 0.02 rad apart, the footprint's radius 0.01 rad: a box's top edge (z = 1 at x = 9, before a wall
+    # at 20 m) runs between rows 0.12 and 0.10 rad, into row 0.10's footprint only away from azimuth 0
+    s = spec(returns="dual", pulse_width=2e-9, columns=360, elevation=[0.16, 0.14, 0.12, 0.10, 0.08, 0.06])
+    wall = quad([[20, -30, -10], [20, 30, -10], [20, 30, 10], [20, -30, 10]], Semantic.BUILDING, 0.6)
+    box = box_mesh((2.0, 8.0, 11.0), (10.0, 0.0, -4.5), Semantic.OTHER, 0.5)
+    merged = LabelledMesh.concatenate([wall, box])
+    lidar = SpinningLidar(s, merged, threads=2)
+    sweep = lidar.sweep(np.eye(4), np.eye(4), 1.0, effects=NO_NOISE, rng=1)
+    reference = _reference_echoes(s, merged, wall.num_faces, lidar)
+    for i, echoes in enumerate(reference):
+        r, c = divmod(i, s.columns)
+        first, second = _pick(echoes, "dual")
+        assert sweep.valid[r, c] == (first is not None), i
+        if first is not None:
+            assert sweep.range[r, c] == pytest.approx(first[0], abs=3e-3), i
+            assert sweep.intensity[r, c] == pytest.approx(first[1], rel=1e-2, abs=1e-6), i
+            assert sweep.label[r, c] == (Semantic.OTHER if first[2] else Semantic.BUILDING), i
+        assert sweep.second.valid[r, c] == (second is not None), i
+        if second is not None:
+            assert sweep.second.range[r, c] == pytest.approx(second[0], abs=3e-3), i
+    # two echoes on row 0.10 exactly where the edge enters its footprint: its central ray on the box's
+    # face, the ring's upper sub-rays (0.0065 rad up) over the edge, at elevation atan(cos(az) / 9)
+    azimuth = sweep.azimuth
+    front = (np.cos(azimuth) > 0) & (np.abs(np.tan(azimuth)) * 9.0 < 3.9)  # the box's face, off its sides
+    holds = np.arctan(np.cos(azimuth) / 9.0) < 0.10 + 0.0065 - 1e-4
+    clear = np.arctan(np.cos(azimuth) / 9.0) > 0.10 + 0.0065 + 1e-4
+    assert (front & holds).sum() >= 4 and (front & clear).sum() >= 4
+    assert sweep.second.valid[3][front & holds].all() and not sweep.second.valid[3][front & clear].any()
+    assert not sweep.second.valid[[0, 1, 4, 5]][:, front].any()
 
 
 # -- today's bytes ------------------------------------------------------------------------------------------
