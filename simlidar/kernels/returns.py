@@ -468,7 +468,7 @@ def _detect(n, echo_r, echo_a, word, rain_word, use_noise, noise_std, rain_noise
     return keep, measured
 
 
-@njit(**JIT)
+@njit(**INLINE)  # per edge pixel: a call would count references on its eleven arrays
 def _echoes(count, sub_t, sub_a, sub_w, sub_refl, order, pulse_length, echo_r, echo_a, echo_refl, echo_src):
     """The peaks of the summed waveform of ``count`` sub-ray hits (see :func:`return_rows`): their ranges,
     heights, reflectivities (the illuminated share of the beam times each surface's reflectivity, weighted
