@@ -131,16 +131,18 @@ def return_rows(
     Rows are taken from ``counters[2]``, each once :func:`finish_rows` (run with ``finish`` False) has
     published it and its neighbours in ``done2``: a pixel's edge test reads their final central ranges.
 
-    Echoes. Without a footprint, or where :func:`_is_edge` finds no edge, the pixel has one: its central
-    ray's hit, as :func:`finish_pixels`. At an edge (``footprint`` 1) the beam is cast as sub-rays
-    (``sub_offset`` (S, 2): tangent offsets across the beam, horizontal and vertical; ``sub_weight``: each
-    one's share of the beam's power; sub-ray 0 is the central ray), each against the static world and the
-    actors whose windows hold the pixel, and each hit returns a pulse ``a_j cos^2(pi (x - r_j) / L)``
-    (``pulse_length`` L = c tau_H) with a_j = w_j rho_j |cos theta_j| g(r_j) e^{-2 alpha r_j}. The
-    receiver's waveform is their sum: each of its peaks is an echo, at the peak's range and with the peak's
-    height (so a footprint half on a surface returns about half its intensity, and two surfaces closer than
-    the pulse's resolution give one echo between them: the mixed pixel). An echo's class, instance and
-    velocity are those of the sub-ray that contributes most at its peak.
+    Echoes. Without a footprint, or where :func:`_edge_kind` finds no edge (``edge_threshold`` x range,
+    ``edge_floor`` m), the pixel has one: its central ray's hit, as :func:`finish_pixels`. At an edge
+    (``footprint`` 1) the beam is cast as sub-rays (``sub_offset`` (S, 2): tangent offsets across the beam,
+    horizontal and vertical; ``sub_weight``: each one's share of the beam's power; sub-ray 0 is the central
+    ray), each against the static world and the actors whose windows hold the pixel (at a jump along the column
+    only, those on the jump's side first, and the rest only if one of them leaves the pixel's surface:
+    docs/returns.md), and each hit returns a pulse ``a_j cos^2(pi (x - r_j) / L)`` (``pulse_length`` L = c
+    tau_H) with a_j = w_j rho_j |cos theta_j| g(r_j) e^{-2 alpha r_j}. The receiver's waveform is their sum:
+    each of its peaks is an echo, at the peak's range and with the peak's height (so a footprint half on a
+    surface returns about half its intensity, and two surfaces closer than the pulse's resolution give one echo
+    between them: the mixed pixel). An echo's class, instance and velocity are those of the sub-ray that
+    contributes most at its peak.
 
     Weather (``wcode`` > 0) acts on the echoes as :func:`finish_pixels_weather` on the one hard return:
     extinction on each, the particles (drawn in front of the nearest echo) dimming them all, and the
