@@ -70,20 +70,27 @@ def _waveform_slope(x, sub_t, sub_a, order, g0, g1, pulse_length):
 
 
 @njit(**INLINE)
-def _jumps(a, d, b, threshold):
-    """Does range d between neighbours a and b (along a row or a column) sit at a jump? The second
-    difference a - 2d + b must exceed both ``threshold`` x d and half the neighbours' spread |a - b| / 2:
-    on a smooth surface, even the ground seen ever more obliquely, the second difference is a small part
-    of the first (about 0.14 of it for the ground 20 m out in os1-64's columns), at a silhouette it is
-    as large (one neighbour on the other surface)."""
+def _jumps(a, d, b, threshold, floor):
+    """Do ranges a, d, b of three consecutive pixels (along a row or a column) hold a jump? The second
+    difference |a - 2d + b| must exceed ``threshold`` x d, the ``floor`` (m) and a quarter of the spread
+    |a - b|: on a smooth surface, even the ground seen ever more obliquely, the second difference is a
+    small part of the first (about 0.14 of it for the ground 20 m out in os1-64's columns), at a
+    silhouette it is as large (one neighbour on the other surface); and a jump no larger than the range
+    noise mixes into an echo the central ray already gives to within that noise."""
     second = abs(a - 2.0 * d + b)
-    return second > threshold * d and second > 0.25 * abs(a - b)
+    return second > threshold * d and second > floor and second > 0.25 * abs(a - b)
+
+
+_NO_EDGE, _FULL_EDGE = 0, 2  # _edge_kind's answers besides the column jumps' sides, -1 (below) and 1 (above)
 
 
 @njit(**INLINE)
-def _is_edge(dist, i, row, col, rows, width, threshold):
-    """Do the central rays of pixel i's neighbours disagree with its own: a hit beside a miss, or a jump
-    in range along the row or the column (:func:`_jumps`)."""
+def _edge_kind(dist, i, row, col, rows, width, threshold, floor):
+    """Do the central rays of pixel i's neighbours disagree with its own? 0: no; 2: a hit beside a miss,
+    or a jump in range along the row (:func:`_jumps`); -1 or 1: a jump along the column only, toward the
+    row below (-1) or above (1), whichever differs more from the pixel. A first or last row has one
+    neighbour in its column: its column test is the one of the three rows nearest it (a one-sided
+    difference would flag every pixel of the row, the ground's bottom row included)."""
     d = float(dist[i])
     hit = math.isfinite(d)
     base = row * width
@@ -92,12 +99,20 @@ def _is_edge(dist, i, row, col, rows, width, threshold):
     up = float(dist[i - width]) if row > 0 else d
     down = float(dist[i + width]) if row < rows - 1 else d
     if math.isfinite(left) != hit or math.isfinite(right) != hit:
-        return True
+        return _FULL_EDGE
     if math.isfinite(up) != hit or math.isfinite(down) != hit:
-        return True
+        return _FULL_EDGE
     if not hit:
-        return False
-    return _jumps(left, d, right, threshold) or _jumps(up, d, down, threshold)
+        return _NO_EDGE
+    if _jumps(left, d, right, threshold, floor):
+        return _FULL_EDGE
+    if rows < 3:
+        return _NO_EDGE
+    centre = min(max(row, 1), rows - 2) * width + col  # the middle of the three rows nearest this one
+    above, mid, below = float(dist[centre - width]), float(dist[centre]), float(dist[centre + width])
+    if not _jumps(above, mid, below, threshold, floor):
+        return _NO_EDGE
+    return -1 if abs(down - d) >= abs(up - d) else 1
 
 
 @njit(**JIT)
@@ -108,7 +123,7 @@ def return_rows(
     dist, label, reflect, cos_inc, instance, velocity, key, key2, noise_std, use_noise, use_intensity, use_drop,
     use_cut, attenuation, near_field, threshold, keep_scale, min_range, max_range, shift, r1,
     out_range, out_intensity, out_xyz, out_valid, out2_range, out2_intensity, out2_xyz, out2_label, out2_instance,
-    wcode, wkey, wparams, wtable, returns, footprint, sub_offset, sub_weight, edge_threshold, pulse_length,
+    wcode, wkey, wparams, wtable, returns, footprint, sub_offset, sub_weight, edge_threshold, edge_floor, pulse_length,
 ):  # fmt: skip
     """The third pass of a sweep whose sensor has a return mode other than strongest or a footprint
     (docs/returns.md): per pixel its echoes, the return(s) the mode reports, the effects and outputs.
@@ -116,16 +131,18 @@ def return_rows(
     Rows are taken from ``counters[2]``, each once :func:`finish_rows` (run with ``finish`` False) has
     published it and its neighbours in ``done2``: a pixel's edge test reads their final central ranges.
 
-    Echoes. Without a footprint, or where :func:`_is_edge` finds no edge, the pixel has one: its central
-    ray's hit, as :func:`finish_pixels`. At an edge (``footprint`` 1) the beam is cast as sub-rays
-    (``sub_offset`` (S, 2): tangent offsets across the beam, horizontal and vertical; ``sub_weight``: each
-    one's share of the beam's power; sub-ray 0 is the central ray), each against the static world and the
-    actors whose windows hold the pixel, and each hit returns a pulse ``a_j cos^2(pi (x - r_j) / L)``
-    (``pulse_length`` L = c tau_H) with a_j = w_j rho_j |cos theta_j| g(r_j) e^{-2 alpha r_j}. The
-    receiver's waveform is their sum: each of its peaks is an echo, at the peak's range and with the peak's
-    height (so a footprint half on a surface returns about half its intensity, and two surfaces closer than
-    the pulse's resolution give one echo between them: the mixed pixel). An echo's class, instance and
-    velocity are those of the sub-ray that contributes most at its peak.
+    Echoes. Without a footprint, or where :func:`_edge_kind` finds no edge (``edge_threshold`` x range,
+    ``edge_floor`` m), the pixel has one: its central ray's hit, as :func:`finish_pixels`. At an edge
+    (``footprint`` 1) the beam is cast as sub-rays (``sub_offset`` (S, 2): tangent offsets across the beam,
+    horizontal and vertical; ``sub_weight``: each one's share of the beam's power; sub-ray 0 is the central
+    ray), each against the static world and the actors whose windows hold the pixel (at a jump along the column
+    only, those on the jump's side first, and the rest only if one of them leaves the pixel's surface:
+    docs/returns.md), and each hit returns a pulse ``a_j cos^2(pi (x - r_j) / L)`` (``pulse_length`` L = c
+    tau_H) with a_j = w_j rho_j |cos theta_j| g(r_j) e^{-2 alpha r_j}. The receiver's waveform is their sum:
+    each of its peaks is an echo, at the peak's range and with the peak's height (so a footprint half on a
+    surface returns about half its intensity, and two surfaces closer than the pulse's resolution give one echo
+    between them: the mixed pixel). An echo's class, instance and velocity are those of the sub-ray that
+    contributes most at its peak.
 
     Weather (``wcode`` > 0) acts on the echoes as :func:`finish_pixels_weather` on the one hard return:
     extinction on each, the particles (drawn in front of the nearest echo) dimming them all, and the
@@ -151,6 +168,10 @@ def return_rows(
     sub_vel = np.empty((n_sub, 3))
     sub_order = np.empty(n_sub, np.int64)
     hit_vel = np.empty(3)
+    # the actors whose windows hold the row, then the pixel (in ``order``'s order, so that of two hits at
+    # the same range the same one wins): found once per row and per edge pixel, not per sub-ray and actor
+    row_actors = np.empty(order.size, np.int64)
+    pixel_actors = np.empty(order.size, np.int64)
     echo_r = np.empty(_MAX_ECHOES)
     echo_a = np.empty(_MAX_ECHOES)
     echo_refl = np.empty(_MAX_ECHOES)
@@ -173,11 +194,19 @@ def return_rows(
         for r_wait in range(max(row - 1, 0), min(row + 2, rows)):
             while not _atomics.is_published(done2, r_wait):
                 pass  # a neighbour row's actors are still being cast
+        n_row_actors = 0
+        if footprint != 0:
+            for oi in range(order.size):
+                k = order[oi]
+                if r_first[k] <= row < r_first[k] + nrow[k]:
+                    row_actors[n_row_actors] = k
+                    n_row_actors += 1
         for i in range(row * width, (row + 1) * width):
             col = i - row * width
             # -- the sub-rays' hits (only the central ray's away from edges) --
             count = 0
-            edge = footprint != 0 and _is_edge(dist, i, row, col, rows, width, edge_threshold)
+            kind = _edge_kind(dist, i, row, col, rows, width, edge_threshold, edge_floor) if footprint != 0 else 0
+            edge = kind != _NO_EDGE
             d0 = float(dist[i])
             if math.isfinite(d0):
                 sub_t[0] = d0
@@ -197,77 +226,111 @@ def return_rows(
                 e2x, e2y, e2z = dy0 * e1z - dz0 * e1y, dz0 * e1x - dx0 * e1z, dx0 * e1y - dy0 * e1x
                 ox_w, oy_w, oz_w = origin_w[i, 0], origin_w[i, 1], origin_w[i, 2]
                 uu = float(u[i])
-                for s in range(1, n_sub):
-                    a1, a2 = sub_offset[s, 0], sub_offset[s, 1]
-                    x = dx0 + a1 * e1x + a2 * e2x
-                    y = dy0 + a1 * e1y + a2 * e2y
-                    z = dz0 + a1 * e1z + a2 * e2z
-                    norm = math.sqrt(x * x + y * y + z * z)
-                    x, y, z = np.float32(x / norm), np.float32(y / norm), np.float32(z / norm)
-                    best = math.inf
-                    hit_label, hit_refl, hit_cos, hit_inst = np.uint8(0), 0.0, 0.0, np.int32(0)
-                    vx, vy, vz = 0.0, 0.0, 0.0
-                    if scene != 0:
-                        t, f = embree.intersect(isect, scene, address, ox_w, oy_w, oz_w, x, y, z, far)
-                        if f >= 0:
-                            best = float(t)
-                            hit_label, hit_refl = static_semantic[f], float(static_reflect[f])
-                            hit_cos = abs(
-                                static_normals[f, 0] * x + static_normals[f, 1] * y + static_normals[f, 2] * z
-                            )
-                    for oi in range(order.size):
-                        k = order[oi]
-                        # windows are one row wider when the footprint is on (lidar._plan_actors)
-                        if row < r_first[k] or row >= r_first[k] + nrow[k] or (col - j_first[k]) % width >= ncol[k]:
+                n_pixel_actors = 0
+                for oi in range(n_row_actors):
+                    k = row_actors[oi]
+                    # windows are one row wider when the footprint is on (lidar._plan_actors)
+                    if (col - j_first[k]) % width < ncol[k]:
+                        pixel_actors[n_pixel_actors] = k
+                        n_pixel_actors += 1
+                # A jump along the column only: the sub-rays on its side are cast first, and if each hits
+                # where the pixel's own surface, extended from its other neighbour in the column, lies
+                # (within the edge test's tolerance), the boundary is not in the footprint: a straight one
+                # that crosses it but passes no row neighbour runs close to the row (os1-64: within 16 deg),
+                # so those sub-rays lie nearest it. The pixel is then its central ray, as away from edges.
+                probing = kind != _FULL_EDGE
+                crossed = False
+                slope = 0.0  # the pixel's surface: range per tangent across the beam, toward the jump
+                other = i + width if kind > 0 else i - width  # the neighbour on the far side from the jump
+                if probing and 0 <= other < dist.size:
+                    gap = math.sqrt(
+                        (dirs_w[other, 0] - dx0) ** 2 + (dirs_w[other, 1] - dy0) ** 2 + (dirs_w[other, 2] - dz0) ** 2
+                    )
+                    slope = (d0 - float(dist[other])) / gap
+                tolerance = max(edge_threshold * d0, edge_floor)
+                for phase in range(2):
+                    if phase == 1 and not (probing and crossed):
+                        break
+                    for s in range(1, n_sub):
+                        if probing and (sub_offset[s, 1] * kind > 0.0) != (phase == 0):
                             continue
-                        lim = np.float32(best) if math.isfinite(best) else np.float32(np.inf)
-                        if lim <= near[k]:
-                            continue
-                        ox, oy, oz = uu * e[k, 0] - b_vec[k, 0], uu * e[k, 1] - b_vec[k, 1], uu * e[k, 2] - b_vec[k, 2]
-                        dx = rt[k, 0, 0] * x + rt[k, 0, 1] * y + rt[k, 0, 2] * z
-                        dy = rt[k, 1, 0] * x + rt[k, 1, 1] * y + rt[k, 1, 2] * z
-                        dz = rt[k, 2, 0] * x + rt[k, 2, 1] * y + rt[k, 2, 2] * z
-                        if angle[k] != 0.0:
-                            kx, ky, kz = axis[k, 0], axis[k, 1], axis[k, 2]
-                            c, sn = cos_sin(-uu * angle[k])
-                            kd = (kx * ox + ky * oy + kz * oz) * (1.0 - c)
+                        a1, a2 = sub_offset[s, 0], sub_offset[s, 1]
+                        x = dx0 + a1 * e1x + a2 * e2x
+                        y = dy0 + a1 * e1y + a2 * e2y
+                        z = dz0 + a1 * e1z + a2 * e2z
+                        norm = math.sqrt(x * x + y * y + z * z)
+                        x, y, z = np.float32(x / norm), np.float32(y / norm), np.float32(z / norm)
+                        best = math.inf
+                        hit_label, hit_refl, hit_cos, hit_inst = np.uint8(0), 0.0, 0.0, np.int32(0)
+                        vx, vy, vz = 0.0, 0.0, 0.0
+                        if scene != 0:
+                            t, f = embree.intersect(isect, scene, address, ox_w, oy_w, oz_w, x, y, z, far)
+                            if f >= 0:
+                                best = float(t)
+                                hit_label, hit_refl = static_semantic[f], float(static_reflect[f])
+                                hit_cos = abs(
+                                    static_normals[f, 0] * x + static_normals[f, 1] * y + static_normals[f, 2] * z
+                                )
+                        for oi in range(n_pixel_actors):
+                            k = pixel_actors[oi]
+                            lim = np.float32(best) if math.isfinite(best) else np.float32(np.inf)
+                            if lim <= near[k]:
+                                continue
                             ox, oy, oz = (
-                                ox * c + (ky * oz - kz * oy) * sn + kx * kd,
-                                oy * c + (kz * ox - kx * oz) * sn + ky * kd,
-                                oz * c + (kx * oy - ky * ox) * sn + kz * kd,
+                                uu * e[k, 0] - b_vec[k, 0],
+                                uu * e[k, 1] - b_vec[k, 1],
+                                uu * e[k, 2] - b_vec[k, 2],
                             )
-                            kd = (kx * dx + ky * dy + kz * dz) * (1.0 - c)
-                            dx, dy, dz = (
-                                dx * c + (ky * dz - kz * dy) * sn + kx * kd,
-                                dy * c + (kz * dx - kx * dz) * sn + ky * kd,
-                                dz * c + (kx * dy - ky * dx) * sn + kz * kd,
-                            )
-                        lo_x, lo_y, lo_z = box_lo[k, 0], box_lo[k, 1], box_lo[k, 2]
-                        if not meets_box(ox, oy, oz, dx, dy, dz, lo_x, lo_y, lo_z, box_hi[k, 0], box_hi[k, 1],
-                                          box_hi[k, 2], lim):  # fmt: skip
-                            continue
-                        ox, oy, oz = np.float32(ox), np.float32(oy), np.float32(oz)
-                        dx, dy, dz = np.float32(dx), np.float32(dy), np.float32(dz)
-                        t, f = embree.intersect(isect, scenes[asset[k]], address, ox, oy, oz, dx, dy, dz, lim)
-                        if f < 0 or not t < lim:
-                            continue
-                        g = face_offset[asset[k]] + f
-                        best = float(t)
-                        hit_label, hit_refl, hit_inst = semantic[g], float(reflectivity[g]), instance_ids[k]
-                        hit_cos = abs(normals[g, 0] * dx + normals[g, 1] * dy + normals[g, 2] * dz)
-                        bx, by, bz = float(ox) + best * dx, float(oy) + best * dy, float(oz) + best * dz
-                        for j in range(3):
-                            end = rot1[k, j, 0] * bx + rot1[k, j, 1] * by + rot1[k, j, 2] * bz + pos1[k, j]
-                            start = rot0[k, j, 0] * bx + rot0[k, j, 1] * by + rot0[k, j, 2] * bz + pos0[k, j]
-                            hit_vel[j] = (end - start) / period
-                        vx, vy, vz = hit_vel[0], hit_vel[1], hit_vel[2]
-                    if math.isfinite(best):
-                        sub_t[count] = best
-                        sub_refl[count], sub_cos[count] = hit_refl, hit_cos
-                        sub_label[count], sub_inst[count] = hit_label, hit_inst
-                        sub_vel[count, 0], sub_vel[count, 1], sub_vel[count, 2] = vx, vy, vz
-                        sub_w[count] = sub_weight[s]
-                        count += 1
+                            dx = rt[k, 0, 0] * x + rt[k, 0, 1] * y + rt[k, 0, 2] * z
+                            dy = rt[k, 1, 0] * x + rt[k, 1, 1] * y + rt[k, 1, 2] * z
+                            dz = rt[k, 2, 0] * x + rt[k, 2, 1] * y + rt[k, 2, 2] * z
+                            if angle[k] != 0.0:
+                                kx, ky, kz = axis[k, 0], axis[k, 1], axis[k, 2]
+                                c, sn = cos_sin(-uu * angle[k])
+                                kd = (kx * ox + ky * oy + kz * oz) * (1.0 - c)
+                                ox, oy, oz = (
+                                    ox * c + (ky * oz - kz * oy) * sn + kx * kd,
+                                    oy * c + (kz * ox - kx * oz) * sn + ky * kd,
+                                    oz * c + (kx * oy - ky * ox) * sn + kz * kd,
+                                )
+                                kd = (kx * dx + ky * dy + kz * dz) * (1.0 - c)
+                                dx, dy, dz = (
+                                    dx * c + (ky * dz - kz * dy) * sn + kx * kd,
+                                    dy * c + (kz * dx - kx * dz) * sn + ky * kd,
+                                    dz * c + (kx * dy - ky * dx) * sn + kz * kd,
+                                )
+                            lo_x, lo_y, lo_z = box_lo[k, 0], box_lo[k, 1], box_lo[k, 2]
+                            if not meets_box(ox, oy, oz, dx, dy, dz, lo_x, lo_y, lo_z, box_hi[k, 0], box_hi[k, 1],
+                                              box_hi[k, 2], lim):  # fmt: skip
+                                continue
+                            ox, oy, oz = np.float32(ox), np.float32(oy), np.float32(oz)
+                            dx, dy, dz = np.float32(dx), np.float32(dy), np.float32(dz)
+                            t, f = embree.intersect(isect, scenes[asset[k]], address, ox, oy, oz, dx, dy, dz, lim)
+                            if f < 0 or not t < lim:
+                                continue
+                            g = face_offset[asset[k]] + f
+                            best = float(t)
+                            hit_label, hit_refl, hit_inst = semantic[g], float(reflectivity[g]), instance_ids[k]
+                            hit_cos = abs(normals[g, 0] * dx + normals[g, 1] * dy + normals[g, 2] * dz)
+                            bx, by, bz = float(ox) + best * dx, float(oy) + best * dy, float(oz) + best * dz
+                            for j in range(3):
+                                end = rot1[k, j, 0] * bx + rot1[k, j, 1] * by + rot1[k, j, 2] * bz + pos1[k, j]
+                                start = rot0[k, j, 0] * bx + rot0[k, j, 1] * by + rot0[k, j, 2] * bz + pos0[k, j]
+                                hit_vel[j] = (end - start) / period
+                            vx, vy, vz = hit_vel[0], hit_vel[1], hit_vel[2]
+                        if probing and phase == 0:
+                            expected = d0 + slope * abs(sub_offset[s, 1])
+                            crossed = crossed or not abs(best - expected) <= tolerance  # so does a miss
+                        if math.isfinite(best):
+                            sub_t[count] = best
+                            sub_refl[count], sub_cos[count] = hit_refl, hit_cos
+                            sub_label[count], sub_inst[count] = hit_label, hit_inst
+                            sub_vel[count, 0], sub_vel[count, 1], sub_vel[count, 2] = vx, vy, vz
+                            sub_w[count] = sub_weight[s]
+                            count += 1
+                if probing and not crossed:
+                    edge = False
+                    count = 1
             # -- each sub-ray's returned power (finish_pixels' law, times its share of the beam) --
             nearest = math.inf
             for m in range(count):
@@ -407,7 +470,7 @@ def _detect(n, echo_r, echo_a, word, rain_word, use_noise, noise_std, rain_noise
     return keep, measured
 
 
-@njit(**JIT)
+@njit(**INLINE)  # per edge pixel: a call would count references on its eleven arrays
 def _echoes(count, sub_t, sub_a, sub_w, sub_refl, order, pulse_length, echo_r, echo_a, echo_refl, echo_src):
     """The peaks of the summed waveform of ``count`` sub-ray hits (see :func:`return_rows`): their ranges,
     heights, reflectivities (the illuminated share of the beam times each surface's reflectivity, weighted
