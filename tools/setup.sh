@@ -27,3 +27,7 @@ fi
 uv pip install --quiet --compile-bytecode -e ".[test,distributed,viewer,rl]"
 # nuscenes-devkit 1.2.0 pins numpy<2 but runs on numpy 2; its other requirements are in the test extra.
 uv pip install --quiet --no-deps "nuscenes-devkit==1.2.0"
+# numba compiles the LiDAR's, the world builder's and the point codec's kernels on first use and caches
+# them beside the sources: once here (about 25 s, two processes), instead of in every process that
+# starts before the cache exists (each generate worker, Ray task and test worker).
+python -m simlidar.precompile
