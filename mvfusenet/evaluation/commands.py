@@ -48,10 +48,9 @@ def _eval(args: argparse.Namespace) -> int:
     import simlidar.dataset
 
     from ..checkpoint import load_checkpoint, model_from, resolve_checkpoint
-    from ..data import WindowDataset
     from .predictions import write_predictions
     from .results import evaluation_json, format_drops, format_table
-    from .runner import check_compatible, check_same_sensor, predict, predictions_header
+    from .runner import check_compatible, check_same_sensor, eval_windows, predict, predictions_header
     from .scoring import evaluate_detections
 
     json_out = _output(args.json, "--json")
@@ -64,15 +63,10 @@ def _eval(args: argparse.Namespace) -> int:
     datasets = [simlidar.dataset.open(d) for d in args.data]
     ckpt = load_checkpoint(ckpt_path)
     model = model_from(ckpt, ckpt_path)
-    windows = []
     for data, dataset in zip(args.data, datasets, strict=True):  # every dataset checked before any compute
         check_compatible(model.config, dataset, data)
     check_same_sensor(datasets, args.data)
-    for data, dataset in zip(args.data, datasets, strict=True):
-        w = WindowDataset(dataset, dataset.sensor.elevation, model.config)
-        if len(w) == 0:
-            raise UsageError(f"{data}: no frame has a full window of {model.config.num_sweeps} sweeps")
-        windows.append(w)
+    windows = [eval_windows(model.config, ds, data) for data, ds in zip(args.data, datasets, strict=True)]
     model = model.to(args.device)
     from tqdm import tqdm
 

@@ -22,7 +22,7 @@ from collections.abc import Sequence
 
 from ..metrics import Evaluation
 
-__all__ = ["evaluation_json", "format_drops", "format_table", "markdown_table"]
+__all__ = ["evaluation_json", "format_drops", "format_table", "headline", "markdown_table"]
 
 
 def _number(value: float, scale: float = 1.0) -> float | None:
@@ -48,6 +48,12 @@ def evaluation_json(evaluation: Evaluation, checkpoint: str | None = None, confi
             "tracked_fraction": _number(m.tracked_fraction),
         }
     return {"frames": evaluation.frames, "checkpoint": checkpoint, "config": config, "classes": classes}
+
+
+def headline(evaluation: Evaluation) -> dict[str, float]:
+    """Every class's AP (%) at each IoU threshold, by name (``"vehicle AP@0.5"``), in the evaluation's
+    class order (vehicles first): the figures set against closed-loop safety. NaN without ground truth."""
+    return {f"{c.name.lower()} AP@{_key(t)}": float(v) for c, m in evaluation.classes.items() for t, v in m.ap.items()}
 
 
 # the baseline rows under each evaluation: label -> ClassMetrics attribute

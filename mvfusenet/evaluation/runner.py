@@ -24,7 +24,14 @@ from ..model.mvfusenet import MVFuseNet
 from .predictions import PredictionsHeader
 from .scoring import manifest_sha256
 
-__all__ = ["ModelPredictions", "check_compatible", "check_same_sensor", "predict", "predictions_header"]
+__all__ = [
+    "ModelPredictions",
+    "check_compatible",
+    "check_same_sensor",
+    "eval_windows",
+    "predict",
+    "predictions_header",
+]
 
 
 def check_same_sensor(datasets: Sequence, names: Sequence[str]) -> None:
@@ -70,6 +77,16 @@ def check_compatible(config: MVFuseNetConfig, dataset, where: str) -> None:
     layers = dataset.map(labels.sequence).layers
     if len(layers) != config.map_channels:
         raise InputError(f"{where}: {len(layers)} map layers {tuple(layers)}, the model reads {config.map_channels}")
+
+
+def eval_windows(config: MVFuseNetConfig, dataset, where: str) -> WindowDataset:
+    """The frames of ``dataset`` a ``config`` model is evaluated on (every frame with a full window),
+    refusing before any compute a dataset it cannot read or one without a full window (naming ``where``)."""
+    check_compatible(config, dataset, where)
+    windows = WindowDataset(dataset, dataset.sensor.elevation, config)
+    if len(windows) == 0:
+        raise UsageError(f"{where}: no frame has a full window of {config.num_sweeps} sweeps")
+    return windows
 
 
 def predictions_header(model: MVFuseNet, dataset, frames: Sequence[int], checkpoint: str | None) -> PredictionsHeader:

@@ -9,6 +9,7 @@ from typing import ClassVar
 import numpy as np
 import torch
 
+import simlidar.dataset
 from simlidar.dataset import FrameLabels, label_pose
 from simlidar.errors import InputError
 from simlidar.geometry import invert, pose_from_xyz_yaw, transform_points
@@ -18,6 +19,9 @@ from ..checkpoint import load_checkpoint, model_from, resolve_checkpoint
 from ..data import FrameArrays, SweepArrays, window_inputs
 from ..decode import detect
 from ..detections import FrameDetections
+from ..evaluation.results import headline
+from ..evaluation.runner import eval_windows, predict
+from ..evaluation.scoring import evaluate_detections
 
 __all__ = ["ModelPlanner", "detections_to_obstacles"]
 
@@ -50,7 +54,9 @@ class ModelPlanner(RulePlanner):
 
     It keeps the last ``num_sweeps`` observations (points, intensity, validity, sensor pose) and runs
     the model on them every step; until the window is full (the first 0.4 s) it sees nothing and holds
-    its speed. The env must give the points (``env_options``).
+    its speed. The env must give the points (``env_options``). It is
+    :class:`~simlidar.policies.Perceiving`: ``perception(data)`` is its model's AP on a dataset, by
+    ``mvfusenet eval``'s rules.
     """
 
     env_options: ClassVar[dict[str, bool]] = {"points": True, "oracle_objects": True}
@@ -65,6 +71,19 @@ class ModelPlanner(RulePlanner):
         self.min_score = min_score
         self.window: deque[FrameArrays] = deque(maxlen=self.model.config.num_sweeps)
         super().__init__(perceive=self._perceive, name="planner-model")
+
+    def check_perception(self, data: Path) -> None:
+        eval_windows(self.model.config, simlidar.dataset.open(data), str(data))
+
+    @torch.no_grad()
+    def perception(self, data: Path) -> dict[str, float]:
+        """Every class's AP (%) on the dataset ``data``, as ``mvfusenet eval`` reports it."""
+        dataset = simlidar.dataset.open(data)
+        windows = eval_windows(self.model.config, dataset, str(data))
+        result = predict(self.model, windows, device=self.device)
+        ev = evaluate_detections(dataset, result.frames, result.detections, result.ground_truth,
+                                 dt=self.model.config.sweep_period_s)  # fmt: skip
+        return headline(ev)
 
     def reset(self, mission: Mission) -> None:
         c = self.model.config

@@ -3,7 +3,7 @@
     mvfusenet train --data DIR [--data DIR ...] --val DIR --out RUN (--steps N | --minutes M)
                     [--config NAME] [--temporal V] [--backbone V] [--strategy S] [--no-rroi]
                     [--batch-size B] [--lr LR] [--end-lr LR] [--pretrain-fraction F]
-                    [--val-every K] [--val-frames N] [--checkpoint-every K] [--workers W]
+                    [--val-every K] [--val-frames N] [--checkpoint-every K] [--keep-every K] [--workers W]
                     [--device cpu|cuda] [--precision fp32|bf16|fp16] [--compile] [--seed S]
                     [--resume] [--cache DIR] [--threads N] [--quiet]
 
@@ -46,6 +46,7 @@ def options_from_args(args: argparse.Namespace):
         val_every=args.val_every,
         val_frames=args.val_frames,
         checkpoint_every=args.checkpoint_every,
+        keep_every=args.keep_every,
         workers=args.workers,
         device=args.device,
         precision=args.precision,
@@ -108,6 +109,12 @@ def add_training_arguments(t: argparse.ArgumentParser, positive_int, count, vari
     t.add_argument("--val-every", type=count, default=0, help="validate every K steps (default: per phase end)")
     t.add_argument("--val-frames", type=count, default=200, help="validation frames, evenly spaced (0: all)")
     t.add_argument("--checkpoint-every", type=positive_int, default=100, help="write last.pt every K steps")
+    t.add_argument(
+        "--keep-every",
+        type=count,
+        default=0,
+        help="also keep the model every K steps as RUN/steps/step-NNNNNN.pt (default 0: none)",
+    )
     t.add_argument("--workers", type=count, default=2, help="DataLoader worker processes per rank (default 2)")
     t.add_argument("--device", default="cpu", choices=("cpu", "cuda"))
     t.add_argument("--precision", choices=("fp32", "bf16", "fp16"), help="default: bf16 on CUDA, fp32 on CPU")

@@ -10,7 +10,7 @@
 4. Scalars every 10 steps to metrics.csv and TensorBoard; validation (AP, L2 on the ``val`` dataset)
    every ``val_every`` steps and at the end of each phase; ``best.pt`` at the best ``val/mean_ap``;
    ``last.pt`` (model, optimiser, scaler, step, plan, RNG, options) every ``checkpoint_every`` steps,
-   at the end and on SIGINT/SIGTERM.
+   at the end and on SIGINT/SIGTERM; with ``keep_every``, the model of every such step in ``steps/``.
 
 A run resumed from last.pt continues exactly: the data order and augmentation are functions of the seed
 and the step, every state is restored, and on the CPU with the same world size the final weights equal
@@ -243,6 +243,13 @@ class _Trainer:
         }
         save_checkpoint(self.out / "last.pt", unwrap(model), step, extra)
 
+    def keep(self, model, step: int, phase: Phase) -> None:
+        """The model of global step ``step`` as ``steps/step-NNNNNN.pt`` (weights and config only)."""
+        if self.dist.is_main:
+            (self.out / "steps").mkdir(exist_ok=True)
+            extra = {"kind": "mvfusenet-step", "phase": phase.name}
+            save_checkpoint(self.out / "steps" / f"step-{step:06d}.pt", unwrap(model), step, extra)
+
     def elapsed(self) -> float:
         return self.elapsed_before + time.perf_counter() - self.started
 
@@ -343,6 +350,8 @@ class _Trainer:
                         self.validate(model, step, phase)
                     if checkpoint:
                         self.save_last(model, optimizer, scaler, step, plan)
+                    if self.opts.keep_every and step % self.opts.keep_every == 0:
+                        self.keep(model, step, phase)
                 if interrupted:
                     if plan is not None:
                         self.save_last(model, optimizer, scaler, step, plan)

@@ -16,7 +16,19 @@ __all__ = ["RESUMABLE_CHANGES", "TrainOptions"]
 
 # Options a resumed run may change without changing what it computes.
 RESUMABLE_CHANGES = frozenset(
-    {"resume", "stop_after", "workers", "quiet", "cache", "threads", "device", "compile", "out", "checkpoint_every"}
+    {
+        "resume",
+        "stop_after",
+        "workers",
+        "quiet",
+        "cache",
+        "threads",
+        "device",
+        "compile",
+        "out",
+        "checkpoint_every",
+        "keep_every",
+    }
 )
 
 
@@ -39,6 +51,8 @@ class TrainOptions:
     val_frames:        at most this many validation frames, evenly spaced (0: every frame); the final
                        validation of the run uses every frame.
     checkpoint_every:  write last.pt every this many steps (and at the end, and when interrupted).
+    keep_every:        also keep the model of every this many steps as ``steps/step-NNNNNN.pt`` (0: none):
+                       one run's checkpoints at increasing steps, for ``closed-loop --compare``.
     workers:           DataLoader worker processes (per rank).
     device:            "cpu" or "cuda"; precision "fp32", "bf16" or "fp16" (None: bf16 on CUDA, fp32 on
                        CPU); compile: torch.compile the model's dense stages.
@@ -67,6 +81,7 @@ class TrainOptions:
     val_every: int = 0
     val_frames: int = 200
     checkpoint_every: int = 100
+    keep_every: int = 0
     workers: int = 2
     device: str = "cpu"
     precision: str | None = None
@@ -94,7 +109,7 @@ class TrainOptions:
             raise InputError("the learning rates must satisfy 0 < end_lr <= lr")
         if not 0.0 < self.pretrain_fraction < 1.0:
             raise InputError(f"--pretrain-fraction must be in (0, 1), got {self.pretrain_fraction}")
-        for name in ("val_every", "val_frames", "workers"):
+        for name in ("val_every", "val_frames", "workers", "keep_every"):
             if getattr(self, name) < 0:
                 raise InputError(f"--{name.replace('_', '-')} must be non-negative")
         if self.checkpoint_every < 1:

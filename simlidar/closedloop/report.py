@@ -2,7 +2,7 @@
 
 ``report.json``::
 
-    {"policy": str, "driving_score": float,
+    {"policy": str, "checkpoint": str|null, "perception": {NAME: float|null}|null, "driving_score": float,
      "scenarios": [{"scenario": str, "episodes": int, "passed": int, "pass_ci95": [float, float],
        "criteria": {NAME: {"threshold": float, "passed": int, "worst": float|null}},
        "collision_rate": float, "min_ttc_s": float|null, "mean_progress_m": float, "max_jerk": float,
@@ -13,6 +13,10 @@
        "runs": [{"seed": int, "end": str, "passed": bool, "driving_score": float, "route_completion": float,
                  "infraction_penalty": float, "infractions": {INFRACTION: int}, "off_route_fraction": float,
                  "params": {KEY: float}}]}]}
+
+``checkpoint`` is the model a policy ran (null for one without); ``perception`` its figures on a
+labelled dataset where asked for (``--perception``, :class:`~simlidar.policies.Perceiving`; NaN as
+null), else null.
 
 ``passed`` counts episodes that met every criterion (per criterion: that met it), ``pass_ci95`` is
 the 95 % Wilson interval of the pass rate (simlidar.episode.pass_rate); ``worst`` is the
@@ -48,7 +52,7 @@ from ..io import atomic_write
 from .runner import EpisodeResult
 from .sweep_plot import pass_fail_png
 
-__all__ = ["compare_markdown", "scenario_summary", "write_report"]
+__all__ = ["scenario_summary", "write_report"]
 
 _SMALLER_IS_WORSE = {"min_ttc_s"}
 
@@ -150,8 +154,19 @@ def _failing_text(failing: list[dict]) -> str:
     )
 
 
-def _markdown(policy: str, summaries: list[dict], failures: dict[str, list[str]], mean_score: float | None) -> str:
+def _markdown(
+    policy: str,
+    summaries: list[dict],
+    failures: dict[str, list[str]],
+    mean_score: float | None,
+    checkpoint: str | None = None,
+    perception: dict[str, float | None] | None = None,
+) -> str:
     lines = [f"# Closed-loop report: policy `{policy}`", ""]
+    if checkpoint is not None:
+        lines += [f"Model: `{checkpoint}`", ""]
+    if perception is not None:
+        lines += ["Perception: " + ", ".join(f"{k} {_fmt(v)}" for k, v in perception.items()), ""]
     lines += [
         f"Driving score (CARLA leaderboard: route completion times infraction penalties, mean over all episodes): "
         f"**{_fmt(mean_score)}**",
@@ -204,7 +219,14 @@ def _save_gif(frames: np.ndarray, path: Path) -> None:
         images[0].save(f, format="GIF", save_all=True, append_images=images[1:], duration=200, loop=0)
 
 
-def write_report(out: str | Path, policy: str, results: dict[str, list[EpisodeResult]]) -> dict:
+def write_report(
+    out: str | Path,
+    policy: str,
+    results: dict[str, list[EpisodeResult]],
+    *,
+    checkpoint: str | None = None,
+    perception: dict[str, float] | None = None,
+) -> dict:
     """Write ``out/report.json``, ``out/report.md`` and one GIF per failed episode; returns the JSON."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -227,30 +249,12 @@ def write_report(out: str | Path, policy: str, results: dict[str, list[EpisodeRe
                 _save_gif(r.frames, out / gif)
                 failures.setdefault(name, []).append(gif)
     mean_score = _mean([r.score.score for episodes in results.values() for r in episodes])
-    report = {"policy": policy, "driving_score": mean_score, "scenarios": summaries}
+    if perception is not None:
+        perception = {k: _num(v) for k, v in perception.items()}
+    report = {"policy": policy, "checkpoint": checkpoint, "perception": perception, "driving_score": mean_score,
+              "scenarios": summaries}  # fmt: skip
     with atomic_write(out / "report.json") as f:
         f.write((json.dumps(report, indent=2) + "\n").encode())
     with atomic_write(out / "report.md") as f:
-        f.write(_markdown(policy, summaries, failures, mean_score).encode())
+        f.write(_markdown(policy, summaries, failures, mean_score, checkpoint, perception).encode())
     return report
-
-
-def compare_markdown(reports: list[dict]) -> str:
-    """Several policies' reports side by side: per scenario, each policy's passes, driving score and
-    safety figures (a report written before the driving score shows ``—`` for it)."""
-    names = [r["policy"] for r in reports]
-    lines = [f"# Closed-loop comparison: {' vs '.join(f'`{n}`' for n in names)}", ""]
-    lines += ["Driving score, mean over all episodes: " + ", ".join(
-        f"`{r['policy']}` {_fmt(r.get('driving_score'))}" for r in reports), ""]  # fmt: skip
-    head = " | ".join(f"{n}: passed | {n}: driving score | {n}: collisions | {n}: min TTC (s)" for n in names)
-    lines += [f"| scenario | {head} |", "|---|" + "---|---|---|---|" * len(names)]
-    by_policy = [{s["scenario"]: s for s in r["scenarios"]} for r in reports]
-    for scenario in by_policy[0]:
-        cells = []
-        for p in by_policy:
-            s = p[scenario]
-            cells += [f"{s['passed']} / {s['episodes']}", _fmt(s.get("driving_score")), _fmt(s["collision_rate"]),
-                      _fmt(s["min_ttc_s"])]  # fmt: skip
-        lines.append(f"| {scenario} | " + " | ".join(cells) + " |")
-    lines += ["", "Each policy's own report: " + ", ".join(f"[{n}]({n}/report.md)" for n in names) + "."]
-    return "\n".join(lines) + "\n"

@@ -10,7 +10,7 @@ from __future__ import annotations
 from importlib.metadata import entry_points
 
 from ..errors import InputError
-from .base import Mission, Policy
+from .base import Mission, Perceiving, Policy
 from .planner import Obstacles, RulePlanner, oracle_obstacles
 from .simple import ConstantSpeed, Idle
 
@@ -20,6 +20,7 @@ __all__ = [
     "Idle",
     "Mission",
     "Obstacles",
+    "Perceiving",
     "Policy",
     "RulePlanner",
     "make_policy",

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
@@ -12,7 +13,7 @@ from ..envs.route import RoutePath
 from ..sensor import LidarSpec
 from ..world import MapLayers
 
-__all__ = ["Mission", "Policy"]
+__all__ = ["Mission", "Perceiving", "Policy"]
 
 
 @dataclass(frozen=True)
@@ -40,3 +41,19 @@ class Policy(Protocol):
     def reset(self, mission: Mission) -> None: ...
 
     def act(self, obs: dict[str, np.ndarray], info: dict[str, Any]) -> np.ndarray: ...
+
+
+@runtime_checkable
+class Perceiving(Protocol):
+    """A policy that perceives with a model of its own (not ground truth) and can say how well, on a
+    labelled dataset: what ``closed-loop --compare --perception`` sets against each policy's pass rate.
+
+    ``check_perception(data)`` raises an :class:`~simlidar.errors.InputError` naming ``data`` when the
+    policy's model cannot read it (called for every policy before anything runs);
+    ``perception(data)`` returns headline figures by name, the one to plot first (for MVFuseNet:
+    ``{"vehicle AP@0.5": 23.3, ...}``, AP in percent; NaN for a class the data does not hold).
+    """
+
+    def check_perception(self, data: Path) -> None: ...
+
+    def perception(self, data: Path) -> dict[str, float]: ...

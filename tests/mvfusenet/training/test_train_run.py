@@ -51,7 +51,7 @@ def _assert_equal_states(a: dict, b: dict) -> None:
 @pytest.fixture(scope="module")
 def straight(sensor_dataset, ideal_dataset, cache, tmp_path_factory):
     out = tmp_path_factory.mktemp("straight") / "run"
-    summary = train(_options(sensor_dataset, ideal_dataset, out, cache))
+    summary = train(_options(sensor_dataset, ideal_dataset, out, cache, keep_every=3))
     return out, summary
 
 
@@ -73,6 +73,12 @@ def test_a_run_writes_its_logs_and_checkpoints(straight):
     best = load_checkpoint(out / "best.pt")
     assert best.extra["best"]["metric"] == "val/mean_ap"
     torch.load(out / "last.pt", weights_only=True)
+    # keep_every=3: the models of steps 3 and 6, the last one last.pt's
+    kept = sorted(p.name for p in (out / "steps").iterdir())
+    assert kept == ["step-000003.pt", "step-000006.pt"]
+    six, three = load_checkpoint(out / "steps" / kept[1]), load_checkpoint(out / "steps" / kept[0])
+    assert (three.step, six.step) == (3, 6) and not three.config.variant.rroi and six.config.variant.rroi
+    assert all(torch.equal(six.state_dict[k], last.state_dict[k]) for k in last.state_dict)
 
 
 @STRAIGHT

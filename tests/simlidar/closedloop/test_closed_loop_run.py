@@ -137,12 +137,22 @@ def test_closed_loop_writes_the_report_schema_and_a_failure_animation(tmp_path, 
         (["suite/stopped-vehicle", "--policy", "idle", "--checkpoint", "x.pt"], "takes no --checkpoint"),
         (["suite/stopped-vehicle", "--compare"], "needs --checkpoint"),
         (["suite/stopped-vehicle", "--episodes", "0"], "--episodes"),
+        (["suite/stopped-vehicle", "--checkpoint", "a.pt", "--checkpoint", "b.pt"], "with --compare"),
+        (["suite/stopped-vehicle", "--perception", "no-such-dir"], "--perception no-such-dir: not a dataset"),
     ],
 )
 def test_bad_input_is_one_clear_error_and_nothing_written(tmp_path, capsys, args, message):
     out = tmp_path / "cl"
     assert main(["closed-loop", *args, "--out", str(out)]) == 2
     assert message in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_perception_needs_a_policy_that_perceives(tmp_path, capsys, ideal_dataset):
+    out = tmp_path / "cl"
+    args = ["closed-loop", "suite/stopped-vehicle", "--perception", str(ideal_dataset), "--out", str(out)]
+    assert main(args) == 2
+    assert "policy planner perceives nothing of its own" in capsys.readouterr().err
     assert not out.exists()
 
 
