@@ -1,6 +1,6 @@
 """Scripted vehicles as SUMO road users, so that SUMO's drivers brake for them and queue behind them.
 
-A scripted vehicle (:class:`~simlidar.envs.scripted.ScriptedActor`, not a pedestrian) gets a SUMO
+A scripted vehicle (:class:`~simlidar.envs.scripted.ScriptedActor`) gets a SUMO
 *counterpart* for the stretch of its path that lies on lanes it may use, in their direction: its
 own route along those lanes' edges, its event's vType, added when the script reaches the stretch
 and removed when it leaves it. Every step it is placed where the script puts it with
@@ -10,6 +10,14 @@ the way the earlier attempt lost its vehicles, docs/closed-loop.md; bit 1: at th
 lateral offset included) and given the script's speed (``setSpeed``), with speed mode and lane
 change mode 0 (SUMO neither brakes it nor steers it). Followers on its lanes then see it as their
 leader; its route runs on past junctions, as SUMO needs to show it to drivers crossing its way there.
+
+A scripted pedestrian is a SUMO *person* for the whole of its script, placed every step with
+``person.moveToXY(..., keepRoute=2)``: SUMO maps it onto the nearest pedestrian lane, so on a
+junction's crossing it stands on the crossing and drivers approaching it stop before the crossing
+until it has left (measured on a suite grid: a car at 14 m/s stopped at the line, waited, went on),
+whether or not the crossing has priority. Off the crossings (a pedestrian stepping into the road
+mid-block) SUMO files it under the nearest pavement, where no driver looks: there it is still
+seen by the LiDAR and the checks only.
 
 The labels, the LiDAR and the checks still read the script: :meth:`SumoActors.hide` takes the
 counterparts out of SUMO's state before the scripted actors are added to it, so each actor is listed
@@ -22,6 +30,7 @@ stay script-only there: SUMO has no lane to put them on, and a vehicle moved off
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -40,6 +49,9 @@ _SAMPLE_M = 1.0  # path sampling step when looking for its lanes
 _ALIGN_RAD = math.radians(85.0)
 _MIN_RUN_M = 5.0  # shorter: a path across the lanes (a 3.2 m lane crossed at right angles), no stretch along them
 _KEEP_ROUTE = 3  # moveToXY: on its own route (bit 0), at the exact position (bit 1)
+_PLACE_FREELY = 2  # person.moveToXY: at the exact position, on whichever pedestrian lane is nearest
+_DEPART_NOW = -3.0  # person.add: depart in the coming step (libsumo's DEPARTFLAG_NOW)
+_CROSSING = re.compile(r"^:.+_c\d+$")  # SUMO's id of a junction's crossing (walking areas are :J_wK)
 
 
 @dataclass(frozen=True)
@@ -95,11 +107,50 @@ def _lane_at(x: float, y: float, yaw: float, vclass: str) -> str | None:
     return edge if abs(float(wrap_angle(heading - yaw))) <= _ALIGN_RAD else None
 
 
+def _pavement(actor: ScriptedActor) -> tuple[str, float] | None:
+    """(edge, position along it) of the first pavement on ``actor``'s path (sampled every metre) that
+    is an edge's, not a junction's (a walking stage on a crossing crashes libsumo 1.28 when the person
+    is moved off it). None if the path meets none."""
+    for s in np.append(np.arange(0.0, actor.path.length, _SAMPLE_M), actor.path.length):
+        x, y = actor.path.point_at(s)
+        try:
+            edge, pos, _ = libsumo.simulation.convertRoad(float(x), float(y), False, "pedestrian")
+        except libsumo.TraCIException:  # no pedestrian lane near this point
+            continue
+        if not edge.startswith(":"):
+            return edge, float(pos)
+    return None
+
+
+def _pedestrian_edge(x: float, y: float) -> str | None:
+    """The edge of the pedestrian lane SUMO maps (x, y) onto (a junction's ``:J_cK`` crossing or
+    ``:J_wK`` walking area inside it), or None where there is none near."""
+    try:
+        return libsumo.simulation.convertRoad(x, y, False, "pedestrian")[0]
+    except libsumo.TraCIException:
+        return None
+
+
+def _before_crossing(x: float, y: float, yaw: float) -> tuple[float, float]:
+    """(x, y) itself unless SUMO maps it onto a crossing (``:J_cK``); then a metre past the first
+    point behind it (back along ``yaw``, every half metre, up to 12 m) that SUMO maps elsewhere: where
+    a walker on the crossing came from (SUMO still puts a person within its margin on the crossing)."""
+    if (edge := _pedestrian_edge(x, y)) is None or not _CROSSING.match(edge):
+        return x, y
+    for back in np.arange(0.5, 12.5, 0.5):
+        bx, by = x - back * math.cos(yaw), y - back * math.sin(yaw)
+        edge = _pedestrian_edge(float(bx), float(by))
+        if edge is not None and not _CROSSING.match(edge):
+            return float(bx - math.cos(yaw)), float(by - math.sin(yaw))
+    return x, y
+
+
 @dataclass
 class _Counterpart:
     run: LaneRun | None
     added: bool = False
     done: bool = False
+    moved: bool = False  # a person: placed by moveToXY at least once
 
 
 class SumoActors:
@@ -115,6 +166,7 @@ class SumoActors:
         removing counterparts as scripts reach and leave their lanes. Call before SUMO's step to ``t``."""
         for actor in actors:
             if actor.vtype.vclass == "pedestrian":
+                self._walk(actor, t)
                 continue
             c = self._actors.get(actor.actor_id)
             if c is None:
@@ -143,13 +195,51 @@ class SumoActors:
             libsumo.vehicle.moveToXY(vid, "", -1, float(fx), float(fy), float(angle), keepRoute=_KEEP_ROUTE)
             libsumo.vehicle.setSpeed(vid, speed)  # what its followers see as its speed
 
-    def _remove(self, vid: str, c: _Counterpart) -> None:
+    def _walk(self, actor: ScriptedActor, t: float) -> None:
+        """A scripted pedestrian as a SUMO person for the whole of its script: added on the first
+        pavement its path meets (a walking stage on that edge, which never ends on its own: the person
+        is placed every step), where it stands for its first step, then placed where the script is
+        with ``person.moveToXY(keepRoute=2)`` (the first time off any crossing, behind it);
+        on a junction's crossing, SUMO maps it onto the crossing and drivers wait for it."""
+        pid = actor.actor_id
+        c = self._actors.setdefault(pid, _Counterpart(None))
+        if c.done:
+            return
+        pose = actor.at(t)
+        if pose is None:
+            if c.added:  # its script is over
+                self._remove(pid, c, person=True)
+            return
+        (x, y), yaw = pose
+        if not c.added:
+            start = _pavement(actor)
+            if start is None:  # no pavement anywhere along its path: script-only
+                c.done = True
+                return
+            edge, pos = start
+            # it departs there in this step; moved before it departs, SUMO would never list it as departed
+            libsumo.person.add(pid, edge, pos, depart=_DEPART_NOW, typeID=actor.vtype.name)
+            libsumo.person.appendWalkingStage(pid, [edge], pos)
+            c.added = True
+            self.present.add(pid)
+            return
+        if not c.moved:
+            # a person moved straight from an edge onto a crossing crashes libsumo 1.28 in the step that
+            # takes it off the crossing again: its first move is to a point off the crossing, behind it
+            x, y = _before_crossing(x, y, yaw)
+            c.moved = True
+        px, py, angle = center_to_sumo(x, y, yaw, actor.vtype.length / 2.0)  # SUMO reports a person's front too
+        # no person.setSpeed: libsumo 1.28 crashes on it for a person not yet departed; placed every step,
+        # SUMO's own walking speed moves it nowhere
+        libsumo.person.moveToXY(pid, "", float(px), float(py), float(angle), keepRoute=_PLACE_FREELY)
+
+    def _remove(self, vid: str, c: _Counterpart, person: bool = False) -> None:
         # SUMO never lets a counterpart arrive on its own: placed every step, it does not move itself, and
         # keepRoute=3 holds it on its route's last lane even with its front past the end (a test shows it)
         c.done = True
         if vid in self.present:
             self.present.discard(vid)
-            self.sim.remove_vehicle(vid)
+            (self.sim.remove_person if person else self.sim.remove_vehicle)(vid)
 
     def hide(self, state: TrafficState) -> TrafficState:
         """``state`` without the counterparts (the scripted actors stand for them, where the script says)."""

@@ -14,8 +14,9 @@ exactly on 0.0, 0.1, 0.2, ... s.
 
 The simulation only reads SUMO. Closed-loop environments will steer the ego between
 :meth:`TrafficSim.step` calls through libsumo's vehicle commands on ``inputs.ego_id`` (their own
-controller, outside this class), and add and move their scripted vehicles the same way; they take
-them out with :meth:`TrafficSim.remove_vehicle`, which keeps the subscriptions consistent. A run
+controller, outside this class), and add and move their scripted vehicles and persons the same way;
+they take them out with :meth:`TrafficSim.remove_vehicle` and :meth:`TrafficSim.remove_person`, which
+keep the subscriptions consistent. A run
 steered that way is no longer replayed by the recorded inputs, which is why generation never does it.
 """
 
@@ -97,8 +98,8 @@ class TrafficSim:
         self._teleporting: set[str] = set()
         self._tracks: dict[str, _Track] = {}
         self._person_types: set[str] = set()
-        # vehicles remove_vehicle took out since the last step: SUMO does not list them as arrived
-        self._removed: list[str] = []
+        # taken out by remove_vehicle or remove_person since the last step: SUMO does not list them as arrived
+        self._removed: list[tuple[str, str]] = []  # (id, "vehicle" or "person")
         # --no-warnings: SUMO's warnings (teleports, emergency braking) are in the event log.
         libsumo.start(["sumo", "-c", str(inputs.config), "--no-warnings", "true", *sumo_args])
         _open = True
@@ -188,7 +189,14 @@ class TrafficSim:
         """
         libsumo.vehicle.unsubscribe(vid)
         libsumo.vehicle.remove(vid)
-        self._removed.append(vid)
+        self._removed.append((vid, "vehicle"))
+
+    def remove_person(self, pid: str) -> None:
+        """Take person ``pid`` out of the simulation now, as :meth:`remove_vehicle` does a vehicle (its
+        subscription first); the next step logs its ARRIVE (detail "removed")."""
+        libsumo.person.unsubscribe(pid)
+        libsumo.person.remove(pid)
+        self._removed.append((pid, "person"))
 
     # -- one SUMO step: events ------------------------------------------------------------------
 
@@ -229,11 +237,15 @@ class TrafficSim:
             log.append(TrafficEvent(t, EventKind.ARRIVE, vid))
             if vid == self.inputs.ego_id:
                 self.ego_left = True
-        for vid in self._removed:
-            if self._tracks.pop(vid, None) is not None:
-                log.append(TrafficEvent(t, EventKind.ARRIVE, vid, detail="removed"))
+        removed = set()
+        for aid, actor in self._removed:
+            removed.add(aid)
+            if self._tracks.pop(aid, None) is not None:
+                log.append(TrafficEvent(t, EventKind.ARRIVE, aid, actor, detail="removed"))
         self._removed.clear()
         for pid in r[_V.VAR_ARRIVED_PERSONS_IDS]:
+            if pid in removed:  # logged above, once
+                continue
             self._tracks.pop(pid, None)
             log.append(TrafficEvent(t, EventKind.ARRIVE, pid, "person"))
 

@@ -15,8 +15,9 @@ from simlidar.envs.route import RoutePath
 from simlidar.envs.scripted import ScriptedActor
 from simlidar.envs.sumo_actors import SumoActors, lane_run
 from simlidar.geometry import center_to_sumo
-from simlidar.scenario import VType
-from simlidar.traffic import EventKind, TrafficSim
+from simlidar.scenario import VType, load
+from simlidar.sumonet import run_tool
+from simlidar.traffic import EventKind, TrafficSim, build_inputs
 
 CAR = VType("car", "passenger", 4.5, 1.8, 1.5)  # the scenarios' "car" (the probe's vtypes name it)
 FOLLOWER = """
@@ -118,3 +119,85 @@ def test_counterparts_follow_lanes_only_and_leave_when_their_script_ends(probe):
     # event-2 kept in SUMO with its front past the lane's end (from 2.8 s), removed when its centre leaves the lane
     assert gone_at == 31 and not any(p[2] for p in present[gone_at:])
     assert ends == [(EventKind.DEPART, ""), (EventKind.ARRIVE, "removed")]
+
+
+# A scripted pedestrian as a SUMO person: on a grid's unsignalised junction B1 (150, 150), a car
+# drives east towards it while the pedestrian walks the crossing of its arm, north to south.
+CROSSING_SCENARIO = """
+name = "crossing"
+seed = 3
+duration = 16.0
+warmup = 0.0
+[network]
+file = "{net}"
+[traffic.vehicles]
+route_files = ["car.rou.xml"]
+[ego]
+route = ["A0B0"]  # out of the way, on the grid's southern edge
+[sensor]
+preset = "hdl32e"
+"""
+CROSSING_CAR = """<routes>
+<vType id="probe" vClass="passenger" length="5.0" maxSpeed="14" speedDev="0" sigma="0" decel="4.5"/>
+<vehicle id="car" type="probe" depart="0" departPos="60" departSpeed="10"><route edges="A1B1 B1C1"/></vehicle>
+</routes>
+"""
+
+
+@pytest.fixture(scope="module")
+def crossing(tmp_path_factory):
+    """The scenario: a 3 x 3 grid of 150 m blocks with pavements and crossings, the one car."""
+    d = tmp_path_factory.mktemp("grid")
+    args = ["--grid", "--grid.number", "3", "--grid.length", "150", "--sidewalks.guess", "--crossings.guess",
+            "--no-turnarounds", "true", "-o", "grid.net.xml"]  # fmt: skip
+    run_tool("netgenerate", args, cwd=d)
+    (d / "car.rou.xml").write_text(CROSSING_CAR)
+    (d / "crossing.toml").write_text(CROSSING_SCENARIO.format(net=d / "grid.net.xml"))
+    return load(d / "crossing.toml", known_sensors={"hdl32e"})
+
+
+def _cross(scenario, directory, walker_in_sumo: bool):
+    """The car's speed and front x (T,) over 16 s, the walker, the states, the state at 7 s as hide() leaves
+    it, the log, the crossing's x."""
+    with TrafficSim(build_inputs(scenario, directory)) as sim:
+        sim.step()
+        shape = np.asarray(libsumo.lane.getShape(":B1_c3_0"))  # the crossing over the car's arm
+        x, north, south = shape[:, 0].mean(), shape[:, 1].max(), shape[:, 1].min()
+        # from 4 m north of the crossing at 1.4 m/s from 2 s on: on it from about 4.9 s to 9.4 s, off at 13.6 s
+        path = RoutePath.from_points(np.array([[x, north + 4.0], [x, south - 6.0]]))
+        walker = ScriptedActor("event-0", scenario.vtype("pedestrian"), path, 1.4, 2.0)
+        actors = SumoActors(sim)
+        scripted = [walker] if walker_in_sumo else []
+        states = _drive(sim, actors, scripted, 7.0)
+        hidden = actors.hide(states[-1])  # at 7 s, the walker on the crossing
+        states += _drive(sim, actors, scripted, 16.0)
+        log = list(sim.events)
+    rows = [list(s.ids).index("car") for s in states]
+    speed = np.array([np.hypot(*s.velocity[k, :2]) for s, k in zip(states, rows, strict=True)])
+    front = np.array([s.center[k, 0] for s, k in zip(states, rows, strict=True)]) + 2.5
+    return speed, front, walker, states, hidden, log, float(x)
+
+
+def test_a_scripted_pedestrian_on_a_crossing_is_waited_for_by_a_sumo_driver(crossing, tmp_path):
+    speed, front, walker, states, hidden, log, x = _cross(crossing, tmp_path / "in-sumo", walker_in_sumo=True)
+    t = np.array([s.time for s in states])
+    # the car stops short of the crossing (its kerb-side edge 2 m before the centre line) while the walker is on it
+    stopped = speed < 0.05
+    assert stopped.any() and front[stopped].max() < x - 1.5
+    assert t[stopped].min() < 9.4 and t[stopped].max() > 8.0
+    assert speed[-1] > 5.0 and front[-1] > x + 20.0  # then drives on
+    assert not [e for e in log if e.kind == EventKind.COLLISION]
+    # SUMO had the person where the script was (its front: half its length ahead), and hide() takes its row out
+    mid = next(k for k, s in enumerate(states) if abs(s.time - 7.0) < 1e-6)
+    assert "event-0" in states[mid].ids and "event-0" not in hidden.ids and list(hidden.ids) == ["car"]
+    row = list(states[mid].ids).index("event-0")
+    np.testing.assert_allclose(states[mid].center[row, :2], walker.at(7.0)[0], atol=1e-6)
+    # the script over (13.6 s), the person is removed, once, and SUMO's next steps go on
+    assert [(e.kind, e.detail) for e in log if e.actor_id == "event-0"] == [
+        (EventKind.DEPART, ""),
+        (EventKind.ARRIVE, "removed"),
+    ]
+    assert "event-0" not in states[-1].ids
+    # the same walker as a ghost (labels only): the car slows for the junction (to 5.7 m/s) but never stops
+    ghost_speed, ghost_front, *_ = _cross(crossing, tmp_path / "ghost", walker_in_sumo=False)
+    assert ghost_speed.min() > 4.0 and ghost_front[-1] > front[-1] + 30.0
