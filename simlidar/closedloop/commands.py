@@ -9,9 +9,13 @@ from __future__ import annotations
 import argparse
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from ..errors import UsageError
 from .compare import checkpoint_labels
+
+if TYPE_CHECKING:  # the policies import the environments: not for --help
+    from ..policies import Policy
 
 __all__ = ["add_commands"]
 
@@ -57,7 +61,7 @@ class _Entrant:
     """One policy of a run: its report's name, the policy, and the checkpoint it was made with."""
 
     label: str
-    policy: object
+    policy: Policy
     checkpoint: str | None
 
 
