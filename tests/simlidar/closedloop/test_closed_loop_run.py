@@ -87,7 +87,8 @@ def test_closed_loop_writes_the_report_schema_and_a_failure_animation(tmp_path, 
     out = tmp_path / "cl"
     assert main(["closed-loop", "suite/stopped-vehicle", "--policy", "constant-speed", "--out", str(out)]) == 0
     report = json.loads((out / "report.json").read_text())
-    assert set(report) == {"policy", "driving_score", "scenarios"} and report["policy"] == "constant-speed"
+    assert set(report) == {"policy", "checkpoint", "perception", "driving_score", "scenarios"}
+    assert report["policy"] == "constant-speed" and report["checkpoint"] is None and report["perception"] is None
     (entry,) = report["scenarios"]
     assert set(entry) == {"scenario", "episodes", "passed", "pass_ci95", "criteria", "collision_rate", "min_ttc_s",
                           "mean_progress_m", "max_jerk", "driving_score", "route_completion", "infraction_penalty",
