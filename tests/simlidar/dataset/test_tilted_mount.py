@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 import simlidar.dataset as dataset
-from simlidar.geometry import box_poses, invert, transform_points
+from simlidar.dataset.containment import box_excess
+from simlidar.geometry import invert, transform_points
 from simlidar.sensor.spec import rpy_matrix
 
 TILT_ROLL, TILT_PITCH = np.radians(-2.0), np.radians(3.0)  # tests/conftest.py's tilted_dataset
@@ -19,18 +20,9 @@ def tilted(tilted_dataset):
 
 
 def _worst_excess(frame, xyz: np.ndarray) -> float:
-    """The largest distance (m) by which an actor's point lies outside its box, each point carried with
-    its actor from its firing time to the sweep's end (as test_dataset_labels does)."""
-    worst = -np.inf
-    for j, track in enumerate(frame.track_ids):
-        mine = frame.sweep.instance == track
-        if not mine.any():
-            continue
-        dt = frame.timestamp - frame.sweep.time[mine]
-        points = xyz[mine].astype(np.float64) + dt[:, None] * frame.velocities[j]
-        local = transform_points(invert(box_poses(frame.boxes[j])), points)
-        worst = max(worst, float((np.abs(local) - frame.boxes[j, 3:6] / 2).max()))
-    return worst
+    """The largest distance (m) by which an actor's point lies outside its box (as test_dataset_labels
+    measures it)."""
+    return float(box_excess(frame, xyz).max(initial=-np.inf))
 
 
 def test_the_level_frame_is_the_mounts_roll_and_pitch(tilted):
