@@ -26,6 +26,7 @@ from pathlib import Path, PurePath
 
 from ..episode.pass_rate import wilson_interval
 from ..io import atomic_write
+from .report import _fmt
 
 __all__ = ["checkpoint_labels", "compare_markdown", "compare_rows", "safety_png", "write_compare"]
 
@@ -49,10 +50,6 @@ def _pooled(report: dict) -> tuple[int, int, float | None]:
     return episodes, passed, report.get("driving_score")
 
 
-def _num(x: float | None) -> float | None:
-    return None if x is None or not math.isfinite(x) else round(float(x), 4)
-
-
 def compare_rows(reports: list[dict]) -> list[dict]:
     """One ``compare.json`` row per report (see the module's docstring)."""
     rows = []
@@ -62,7 +59,7 @@ def compare_rows(reports: list[dict]) -> list[dict]:
         rows.append({
             "policy": r["policy"],
             "checkpoint": r.get("checkpoint"),
-            "perception": None if perception is None else {k: _num(v) for k, v in perception.items()},
+            "perception": None if perception is None else dict(perception),  # as report.json has it
             "episodes": episodes,
             "passed": passed,
             "pass_rate": round(passed / episodes, 4) if episodes else None,
@@ -70,10 +67,6 @@ def compare_rows(reports: list[dict]) -> list[dict]:
             "driving_score": score,
         })  # fmt: skip
     return rows
-
-
-def _fmt(x) -> str:
-    return "—" if x is None else (f"{x:.2f}" if isinstance(x, float) else str(x))
 
 
 def compare_markdown(reports: list[dict]) -> str:
