@@ -113,34 +113,32 @@ def _pavement(actor: ScriptedActor) -> tuple[str, float] | None:
     is moved off it). None if the path meets none."""
     for s in np.append(np.arange(0.0, actor.path.length, _SAMPLE_M), actor.path.length):
         x, y = actor.path.point_at(s)
-        try:
-            edge, pos, _ = libsumo.simulation.convertRoad(float(x), float(y), False, "pedestrian")
-        except libsumo.TraCIException:  # no pedestrian lane near this point
-            continue
-        if not edge.startswith(":"):
-            return edge, float(pos)
+        place = _pedestrian_lane(float(x), float(y))
+        if place is not None and not place[0].startswith(":"):
+            return place
     return None
 
 
-def _pedestrian_edge(x: float, y: float) -> str | None:
-    """The edge of the pedestrian lane SUMO maps (x, y) onto (a junction's ``:J_cK`` crossing or
-    ``:J_wK`` walking area inside it), or None where there is none near."""
+def _pedestrian_lane(x: float, y: float) -> tuple[str, float] | None:
+    """(edge, position along it) of the pedestrian lane SUMO maps (x, y) onto (inside a junction its
+    ``:J_cK`` crossing or ``:J_wK`` walking area), or None where there is none near."""
     try:
-        return libsumo.simulation.convertRoad(x, y, False, "pedestrian")[0]
+        edge, pos, _ = libsumo.simulation.convertRoad(x, y, False, "pedestrian")
     except libsumo.TraCIException:
         return None
+    return edge, float(pos)
 
 
 def _before_crossing(x: float, y: float, yaw: float) -> tuple[float, float]:
     """(x, y) itself unless SUMO maps it onto a crossing (``:J_cK``); then a metre past the first
     point behind it (back along ``yaw``, every half metre, up to 12 m) that SUMO maps elsewhere: where
     a walker on the crossing came from (SUMO still puts a person within its margin on the crossing)."""
-    if (edge := _pedestrian_edge(x, y)) is None or not _CROSSING.match(edge):
+    if (place := _pedestrian_lane(x, y)) is None or not _CROSSING.match(place[0]):
         return x, y
     for back in np.arange(0.5, 12.5, 0.5):
         bx, by = x - back * math.cos(yaw), y - back * math.sin(yaw)
-        edge = _pedestrian_edge(float(bx), float(by))
-        if edge is not None and not _CROSSING.match(edge):
+        place = _pedestrian_lane(float(bx), float(by))
+        if place is not None and not _CROSSING.match(place[0]):
             return float(bx - math.cos(yaw)), float(by - math.sin(yaw))
     return x, y
 
