@@ -50,8 +50,7 @@ def _eval(args: argparse.Namespace) -> int:
     from ..checkpoint import load_checkpoint, model_from, resolve_checkpoint
     from .predictions import write_predictions
     from .results import evaluation_json, format_drops, format_table
-    from .runner import check_compatible, check_same_sensor, eval_windows, predict, predictions_header
-    from .scoring import evaluate_detections
+    from .runner import check_compatible, check_same_sensor, eval_windows, evaluate_model, predictions_header
 
     json_out = _output(args.json, "--json")
     pred_out = _output(args.predictions, "--predictions")
@@ -74,11 +73,9 @@ def _eval(args: argparse.Namespace) -> int:
     for data, dataset, w in zip(args.data, datasets, windows, strict=True):
         with tqdm(total=len(w), desc=f"evaluating {ckpt_path} on {data}", unit="frame", disable=args.quiet,
                   dynamic_ncols=True, file=sys.stderr) as bar:  # fmt: skip
-            result = predict(model, w, batch_size=args.batch_size, workers=args.workers, device=args.device,
-                             progress=bar.update)  # fmt: skip
+            result, ev = evaluate_model(model, dataset, w, batch_size=args.batch_size, workers=args.workers,
+                                        device=args.device, progress=bar.update)  # fmt: skip
         results.append(result)
-        ev = evaluate_detections(dataset, result.frames, result.detections, result.ground_truth,
-                                 dt=model.config.sweep_period_s)  # fmt: skip
         rows.append((_row_name(model.config, data, dataset, several=len(args.data) > 1), ev))
     print(format_table(rows))
     if len(rows) > 1:

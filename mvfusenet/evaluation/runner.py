@@ -20,15 +20,17 @@ from ..config import MVFuseNetConfig
 from ..data import WindowDataset, collate
 from ..decode import detect
 from ..detections import FrameDetections, GroundTruth
+from ..metrics import Evaluation
 from ..model.mvfusenet import MVFuseNet
 from .predictions import PredictionsHeader
-from .scoring import manifest_sha256
+from .scoring import evaluate_detections, manifest_sha256
 
 __all__ = [
     "ModelPredictions",
     "check_compatible",
     "check_same_sensor",
     "eval_windows",
+    "evaluate_model",
     "predict",
     "predictions_header",
 ]
@@ -137,6 +139,23 @@ def predict(
     model.train(was_training)
     frames = [windows.reference_frame(k) for k in keys]
     return ModelPredictions(frames=frames, detections=dets, ground_truth=gts)
+
+
+def evaluate_model(
+    model: MVFuseNet,
+    dataset,
+    windows: WindowDataset,
+    batch_size: int = 4,
+    workers: int = 0,
+    device: str | torch.device = "cpu",
+    progress: Callable[[int], None] | None = None,
+) -> tuple[ModelPredictions, Evaluation]:
+    """``predict`` over every window of ``dataset`` (from ``eval_windows``), scored as ``mvfusenet eval``
+    scores it: the predictions and their evaluation."""
+    result = predict(model, windows, batch_size=batch_size, workers=workers, device=device, progress=progress)
+    ev = evaluate_detections(dataset, result.frames, result.detections, result.ground_truth,
+                             dt=model.config.sweep_period_s)  # fmt: skip
+    return result, ev
 
 
 def evenly_spaced(count: int, limit: int) -> np.ndarray:

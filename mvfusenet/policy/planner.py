@@ -20,8 +20,7 @@ from ..data import FrameArrays, SweepArrays, window_inputs
 from ..decode import detect
 from ..detections import FrameDetections
 from ..evaluation.results import headline
-from ..evaluation.runner import eval_windows, predict
-from ..evaluation.scoring import evaluate_detections
+from ..evaluation.runner import eval_windows, evaluate_model
 
 __all__ = ["ModelPlanner", "detections_to_obstacles"]
 
@@ -80,9 +79,7 @@ class ModelPlanner(RulePlanner):
         """Every class's AP (%) on the dataset ``data``, as ``mvfusenet eval`` reports it."""
         dataset = simlidar.dataset.open(data)
         windows = eval_windows(self.model.config, dataset, str(data))
-        result = predict(self.model, windows, device=self.device)
-        ev = evaluate_detections(dataset, result.frames, result.detections, result.ground_truth,
-                                 dt=self.model.config.sweep_period_s)  # fmt: skip
+        _, ev = evaluate_model(self.model, dataset, windows, device=self.device)
         return headline(ev)
 
     def reset(self, mission: Mission) -> None:

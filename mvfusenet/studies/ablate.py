@@ -31,8 +31,7 @@ from ..checkpoint import load_checkpoint, model_from
 from ..config import Variant
 from ..data import WindowDataset
 from ..evaluation.results import evaluation_json
-from ..evaluation.runner import predict
-from ..evaluation.scoring import evaluate_detections
+from ..evaluation.runner import evaluate_model
 from ..model.variants import STUDIES, count_parameters
 from ..training.loop import train
 from .tables import study_markdown, study_plot
@@ -99,9 +98,7 @@ def run_study(study: str, base, out: str | Path, workers: int = 2) -> list[Study
         ckpt = load_checkpoint(ckpt_path)
         model = model_from(ckpt, ckpt_path).to(base.device)
         windows = WindowDataset(val, val.sensor.elevation, model.config)
-        result = predict(model, windows, workers=workers, device=base.device)
-        dt = model.config.sweep_period_s
-        ev = evaluate_detections(val, result.frames, result.detections, result.ground_truth, dt)
+        _, ev = evaluate_model(model, val, windows, workers=workers, device=base.device)
         steps = int(load_checkpoint(run / "last.pt").step)
         done.append(StudyRow(variant, label, count_parameters(model), steps, run, ev))
         _write(study, base, out, done)
