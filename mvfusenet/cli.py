@@ -5,6 +5,7 @@
     mvfusenet score   --data DIR --predictions F [--json F]                            (evaluation/commands.py)
     mvfusenet report  RUN --data DIR --out DIR [--frames N]                            (report/commands.py)
     mvfusenet ablate  --study NAME --data DIR --val DIR --out DIR (--steps N | ...)   (studies/commands.py)
+    mvfusenet robustness --model NAME=CKPT ... --data DIR ... --out DIR               (studies/commands.py)
     mvfusenet bench [--config NAME] [--temporal {rv,bev,both}] [--backbone {rv,bev,both}]
                     [--strategy {sequential,one-shot}] [--all-variants] [--json]
                     [--device {auto,cpu,cuda}] [--batch-size B] [--warmup N] [--repeats N] [--threads N]
