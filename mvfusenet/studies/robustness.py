@@ -234,7 +234,10 @@ def robustness_plot(results: Sequence[Result], out: str | Path) -> None:
     models = _models(results)
     datasets = _datasets(results)
     metrics = list(headline(results[0].evaluation))
-    loose = list({m.split(" AP@")[0]: m for m in reversed(metrics)}.values())[::-1]  # first threshold per class
+    first: dict[str, str] = {}  # each class's looser (first) threshold
+    for metric in metrics:
+        first.setdefault(metric.split(" AP@")[0], metric)
+    loose = list(first.values())
     kinds = [k for k in WEATHER_KINDS if any(c.weather == k for _, c in datasets)]
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     cols = max(len(kinds), 1)

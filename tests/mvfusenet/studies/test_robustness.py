@@ -55,7 +55,8 @@ def test_condition_read_from_the_manifest():
     rain = condition_of({"weather": {"kind": "rain", "rate_mm_h": 25.0}, "sensor": HDL})
     assert rain.label == "rain, 25 mm/h"
     assert condition_of({"effects": "ideal", "sensor": HDL}).label == "clear; ideal"
-    drawn = condition_of({"weather_from": "mixture", "sensor": {"name": "x", "returns": "dual", "footprint": "adaptive"}})
+    dual = {"name": "x", "returns": "dual", "footprint": "adaptive"}
+    drawn = condition_of({"weather_from": "mixture", "sensor": dual})
     assert drawn.label == "weather drawn per sequence; dual returns; adaptive footprint"
     # clear first, fog from thin to thick, then rain and snow by rate
     conds = [condition_of({"weather": w, "sensor": HDL}) for w in (
@@ -82,7 +83,8 @@ def test_summary_is_mean_and_range_over_runs_without_the_undefined():
     assert s[("a", "d")]["pedestrian AP@0.1"] == (40.0, 40.0, 40.0)  # the runs with a value only
     assert all(math.isnan(v) for v in s[("b", "d")]["pedestrian AP@0.1"])
     table = robustness_markdown(results)
-    assert "| clear (`d`) | 20.0 (10.0 to 30.0) | 5.0 |" in table and "| clear (`d`) | 40.0 (40.0 to 40.0) | - |" in table
+    assert "| clear (`d`) | 20.0 (10.0 to 30.0) | 5.0 |" in table  # vehicles: a's three runs, b's one
+    assert "| clear (`d`) | 40.0 (40.0 to 40.0) | - |" in table  # pedestrians: b has no value
 
 
 def test_every_model_on_every_dataset_agrees_with_eval(checkpoints, sensor_dataset, ideal_dataset, tmp_path, mvf_cli):
