@@ -17,7 +17,8 @@
 #
 # Then `mvfusenet robustness` twice: clear- vs weather-trained on every weather (the robustness curve),
 # ideal vs all effects on each other's data (the 2 x 2). Every training seed is one run of a model; the
-# tables give the mean and the range over seeds. Rerunning it reuses what is there.
+# tables give the mean and the range over seeds. Rerunning it reuses the datasets and finished runs (a few
+# seconds each) and scores the studies again (about 30 minutes).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
