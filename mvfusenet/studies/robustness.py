@@ -269,6 +269,8 @@ def robustness_plot(results: Sequence[Result], out: str | Path) -> None:
             if kind == "fog":
                 ax.set_xscale("log")
                 ax.invert_xaxis()  # thicker fog to the right, as heavier rain and snow
+                ax.set_xticks(xs, [f"{v:g}" for v in xs])  # the swept values, not log-scale decades
+                ax.minorticks_off()
                 ax.set_xlabel("fog: meteorological optical range (m)")
             else:
                 ax.set_xlabel(f"{kind}: rate (mm/h)")
