@@ -13,7 +13,8 @@ import argparse
 import tempfile
 from pathlib import Path
 
-from PIL import Image, ImageDraw
+from picture_grid import save_grid  # tools/, beside this script
+from PIL import Image
 
 import simlidar.dataset
 from simlidar import scenario as scenarios
@@ -21,8 +22,6 @@ from simlidar.generate import generate, make_plan
 from simlidar.render import render_frame
 
 PER_SEQUENCE = 10
-TILE_WIDTH = 390
-CAPTION = 24
 
 
 def main() -> None:
@@ -41,16 +40,11 @@ def main() -> None:
             png = Path(tmp) / f"{k}.png"
             render_frame(dataset[k * PER_SEQUENCE + PER_SEQUENCE - 1], png, roi=dataset.roi)
             tiles.append((seq["mixture"], Image.open(png).convert("RGB")))
-    height = round(tiles[0][1].size[1] * TILE_WIDTH / tiles[0][1].size[0])
-    grid = Image.new("RGB", (3 * TILE_WIDTH, 2 * (height + CAPTION)), "white")
-    draw = ImageDraw.Draw(grid)
-    for k, (drawn, image) in enumerate(tiles):
-        x, y = (k % 3) * TILE_WIDTH, (k // 3) * (height + CAPTION)
+    captions = []
+    for drawn, image in tiles:
         speed = "" if drawn["speed_scale"] is None else f", speed limit x{drawn['speed_scale']:.2f}"
-        draw.text((x + 8, y + 6), f"{drawn['family']}: traffic x{drawn['traffic_scale']:.2f}{speed}", fill="black")
-        grid.paste(image.resize((TILE_WIDTH, height), Image.LANCZOS), (x, y + CAPTION))
-    # a palette keeps the picture small enough for the repository
-    grid.quantize(colors=96, method=Image.Quantize.MEDIANCUT).save(args.out, optimize=True)
+        captions.append((f"{drawn['family']}: traffic x{drawn['traffic_scale']:.2f}{speed}", image))
+    save_grid(captions, args.out)
     print(f"{args.out}: {', '.join(d['family'] for d, _ in tiles)}")
 
 

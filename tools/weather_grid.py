@@ -17,7 +17,8 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-from PIL import Image, ImageDraw
+from picture_grid import save_grid  # tools/, beside this script
+from PIL import Image
 
 import simlidar.dataset
 from simlidar import scenario as scenarios
@@ -27,8 +28,6 @@ from simlidar.render import render_frame
 from simlidar.sensor.weather import Weather
 
 FRAMES = 10
-TILE_WIDTH = 390
-CAPTION = 24
 # (caption, weather, sensor overrides)
 CONDITIONS = [
     ("clear", Weather(), {}),
@@ -69,15 +68,7 @@ def main() -> None:
             png = Path(tmp) / f"{k}.png"
             render_frame(frame, png, roi=args.roi)
             tiles.append((f"{caption}: {_counts(frame)}", Image.open(png).convert("RGB")))
-    height = round(tiles[0][1].size[1] * TILE_WIDTH / tiles[0][1].size[0])
-    grid = Image.new("RGB", (3 * TILE_WIDTH, 2 * (height + CAPTION)), "white")
-    draw = ImageDraw.Draw(grid)
-    for k, (caption, image) in enumerate(tiles):
-        x, y = (k % 3) * TILE_WIDTH, (k // 3) * (height + CAPTION)
-        draw.text((x + 8, y + 6), caption, fill="black")
-        grid.paste(image.resize((TILE_WIDTH, height), Image.LANCZOS), (x, y + CAPTION))
-    # a palette keeps the picture small enough for the repository
-    grid.quantize(colors=96, method=Image.Quantize.MEDIANCUT).save(args.out, optimize=True)
+    save_grid(tiles, args.out)
     print(f"{args.out}: {'; '.join(c for c, _ in tiles)}")
 
 
