@@ -9,7 +9,7 @@
 # its weather drawn per sequence, so `--weather clear` gives the same traffic, worlds and actor meshes in
 # clear air):
 #   clear    urban-grid-weather --weather clear            the preset's effects, clear air
-#   weather  urban-grid-weather                            40 % clear, fog, rain and snow (its file)
+#   weather  urban-grid-weather                            25 % each clear, fog, rain, snow (its file)
 #   ideal    urban-grid-weather --weather clear --ideal    exact geometry: no noise, no drop
 #   all      urban-grid-weather --sensor hdl32e-all.toml   weather, dual returns, adaptive footprint
 # Validation (200 frames, 4 sequences of 50, seed 1001: other traffic): clear; fog at MOR 200/100/50 m;

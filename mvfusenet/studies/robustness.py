@@ -153,6 +153,14 @@ def summarise(results: Sequence[Result]) -> dict[tuple[str, str], dict[str, tupl
     return out
 
 
+def _by_class(results: Sequence[Result]) -> dict[str, list[str]]:
+    """The headline metrics (``"vehicle AP@0.5"``) grouped by class, thresholds in order."""
+    out: dict[str, list[str]] = {}
+    for metric in headline(results[0].evaluation):
+        out.setdefault(metric.split(" AP@")[0], []).append(metric)
+    return out
+
+
 def _models(results: Sequence[Result]) -> list[str]:
     return list(dict.fromkeys(r.model for r in results))
 
@@ -178,15 +186,12 @@ def robustness_markdown(results: Sequence[Result]) -> str:
     models = _models(results)
     runs = {m: sum(1 for r in results if r.model == m and r.data == results[0].data) for m in models}
     datasets = _datasets(results)
-    metrics = list(headline(results[0].evaluation))
-    classes = list(dict.fromkeys(m.split(" AP@")[0] for m in metrics))
     lines = ["# Detection across sensor conditions", ""]
     for m in models:
         paths = ", ".join(f"`{r.checkpoint}`" for r in results if r.model == m and r.data == results[0].data)
         lines.append(f"- **{m}**: {runs[m]} run{'s' if runs[m] > 1 else ''} ({paths})")
     lines += ["", "AP (%), the mean over a model's runs and, with several, their range in brackets.", ""]
-    for cls in classes:
-        cols = [k for k in metrics if k.startswith(cls + " ")]
+    for cls, cols in _by_class(results).items():
         head = ["dataset", *(f"{m} {k.split(' ', 1)[1]}" for m in models for k in cols)]
         lines += [f"**{cls}**", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
         for data, cond in datasets:
@@ -233,11 +238,7 @@ def robustness_plot(results: Sequence[Result], out: str | Path) -> None:
     summary = summarise(results)
     models = _models(results)
     datasets = _datasets(results)
-    metrics = list(headline(results[0].evaluation))
-    first: dict[str, str] = {}  # each class's looser (first) threshold
-    for metric in metrics:
-        first.setdefault(metric.split(" AP@")[0], metric)
-    loose = list(first.values())
+    loose = [metrics[0] for metrics in _by_class(results).values()]  # each class's looser threshold
     kinds = [k for k in WEATHER_KINDS if any(c.weather == k for _, c in datasets)]
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     cols = max(len(kinds), 1)
