@@ -342,12 +342,15 @@ class LossSpec:
                       negatives (CenterNet's penalty-reduced focal loss, the "centerdet" the paper cites).
     gaussian_overlap: the Gaussian's radius is the largest centre shift that keeps this box IoU
                       (CornerNet's rule); at least ``gaussian_min_radius`` cells.
+    smooth_l1_beta:   where the box loss turns from quadratic to linear: one for every class, or one
+                      per detection class (a vehicle's heading wants a small one, a walker's box not;
+                      BENCHMARKS.md, "Box regression").
     """
 
     focal_gamma: float = 2.0
     focal_alpha: float = 0.25
     box_weight: float = 0.2
-    smooth_l1_beta: float = 1.0
+    smooth_l1_beta: float | tuple[float, ...] = 1.0
     gt_laplace_scale: float = 0.1
     trajectory_weight: float = 1.0
     centre_target: str = "gaussian"
@@ -360,7 +363,14 @@ class LossSpec:
             raise ValueError("loss.focal_gamma must be non-negative")
         if not 0.0 <= self.focal_alpha <= 1.0:
             raise ValueError("loss.focal_alpha must be in [0, 1]")
-        _positive("loss.smooth_l1_beta", self.smooth_l1_beta)
+        if isinstance(self.smooth_l1_beta, list | tuple):  # a checkpoint's dict may hold a list
+            object.__setattr__(self, "smooth_l1_beta", tuple(float(b) for b in self.smooth_l1_beta))
+            if len(self.smooth_l1_beta) != len(DETECTION_CLASSES):
+                raise ValueError(
+                    f"loss.smooth_l1_beta needs one value or one per detection class ({len(DETECTION_CLASSES)})"
+                )
+        for beta in self.smooth_l1_beta if isinstance(self.smooth_l1_beta, tuple) else (self.smooth_l1_beta,):
+            _positive("loss.smooth_l1_beta", beta)
         _positive("loss.gt_laplace_scale", self.gt_laplace_scale)
         if self.centre_target not in CENTRE_TARGETS:
             raise ValueError(f"loss.centre_target must be one of {CENTRE_TARGETS}, got {self.centre_target!r}")

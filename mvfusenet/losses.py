@@ -4,8 +4,8 @@
   objects (at least 1). With ``centre_target = "gaussian"`` (the default) CenterNet's penalty-reduced
   form: -(1 - p)^2 log p at centre cells, -(1 - y)^4 p^2 log(1 - p) elsewhere (y the Gaussian heatmap);
   with "cell" the sigmoid focal loss of RetinaNet (alpha = 0.25) against 0/1 centre-cell targets.
-- L_reg: smooth-L1 (beta = 1) on the 8 box parameters (the paper's 6, then z and log h) at each object's
-  centre cell, summed over the parameters and averaged over the objects; lambda = 0.2.
+- L_reg: smooth-L1 (beta = 1, or one beta per class) on the 8 box parameters (the paper's 6, then z and
+  log h) at each object's centre cell, summed over the parameters and averaged over the objects; lambda = 0.2.
 - L_traj: per waypoint, KL(ground truth || prediction) of 2D Laplace distributions with independent
   axes (the sum of the two 1D KLs), averaged over the valid waypoints of an actor (the paper's
   1/T sum_t), then over the actors with any valid waypoint. The ground truth is a Laplace at the true
@@ -96,8 +96,13 @@ def detection_losses(output: ModelOutput, targets: Targets, spec: LossSpec) -> t
     if len(obj) == 0:
         return cls, output.dense.box.sum() * 0.0  # keeps the graph (and DDP) happy without objects
     pred = output.dense.box[obj.batch_index, obj.class_index, :, obj.cell[:, 0], obj.cell[:, 1]]  # (M, BOX_PARAMS)
-    reg = F.smooth_l1_loss(pred, obj.box, beta=spec.smooth_l1_beta, reduction="none").sum(dim=1).mean()
-    return cls, reg
+    if isinstance(spec.smooth_l1_beta, tuple):  # one beta per class: each object's own
+        beta = torch.tensor(spec.smooth_l1_beta, dtype=pred.dtype, device=pred.device)[obj.class_index, None]
+        d = torch.abs(pred - obj.box)
+        elementwise_reg = torch.where(d < beta, 0.5 * d * d / beta, d - 0.5 * beta)
+    else:
+        elementwise_reg = F.smooth_l1_loss(pred, obj.box, beta=spec.smooth_l1_beta, reduction="none")
+    return cls, elementwise_reg.sum(dim=1).mean()
 
 
 def trajectory_loss(pred: TrajectoryOutput, future: torch.Tensor, valid: torch.Tensor, spec: LossSpec):

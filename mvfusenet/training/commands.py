@@ -2,6 +2,7 @@
 
     mvfusenet train --data DIR [--data DIR ...] --val DIR --out RUN (--steps N | --minutes M)
                     [--config NAME] [--temporal V] [--backbone V] [--strategy S] [--no-rroi]
+                    [--set KEY=VALUE ...]
                     [--batch-size B] [--lr LR] [--end-lr LR] [--pretrain-fraction F]
                     [--val-every K] [--val-frames N] [--checkpoint-every K] [--keep-every K] [--workers W]
                     [--device cpu|cuda] [--precision fp32|bf16|fp16] [--compile] [--seed S]
@@ -37,6 +38,7 @@ def options_from_args(args: argparse.Namespace):
         strategy=getattr(args, "strategy", None),
         rroi=not args.no_rroi,
         signal_channel=args.signal_channel,
+        overrides=tuple(args.set or ()),
         steps=args.steps,
         minutes=args.minutes,
         batch_size=args.batch_size,
@@ -96,6 +98,13 @@ def add_training_arguments(t: argparse.ArgumentParser, positive_int, count, vari
     t.add_argument("--no-rroi", action="store_true", help="one phase without the rotated ROI (no warm start)")
     t.add_argument(
         "--signal-channel", action="store_true", help="feed the traffic signals at their stop lines as a map channel"
+    )
+    t.add_argument(
+        "--set",
+        action="append",
+        metavar="KEY=VALUE",
+        help="change one configuration value, e.g. loss.box_weight=0.5 or loss.smooth_l1_beta=0.111,1,1 "
+        "(per class: vehicle, pedestrian, bicycle); repeatable",
     )
     t.add_argument("--batch-size", type=positive_int, default=4, help="global batch (default 4)")
     t.add_argument("--lr", type=float, default=1e-3, help="start of each phase's cosine schedule (default 1e-3)")

@@ -10,6 +10,7 @@ from pathlib import Path
 from simlidar.errors import InputError
 
 from ..config import MVFuseNetConfig, get_config
+from ..overrides import apply_overrides
 from .step import PRECISIONS
 
 __all__ = ["RESUMABLE_CHANGES", "TrainOptions"]
@@ -43,6 +44,8 @@ class TrainOptions:
                        the steps, then the RROI model warm-started from it; False: one phase, no RROI.
     signal_channel:    the model reads the frames' traffic signals as one more map channel
                        (``MVFuseNetConfig.signal_channel``; off by default).
+    overrides:         ``KEY=VALUE`` settings on the configuration, applied last (``--set``;
+                       mvfusenet.overrides), e.g. ``loss.smooth_l1_beta=0.111,1,1``.
     steps / minutes:   the budget, exactly one of them. With minutes, the step count is fixed once, from
                        a timed probe of the step and the validation before training (``budget``).
     batch_size:        global batch (split over the ranks).
@@ -72,6 +75,7 @@ class TrainOptions:
     strategy: str | None = None
     rroi: bool = True
     signal_channel: bool = False
+    overrides: tuple[str, ...] = ()
     steps: int | None = None
     minutes: float | None = None
     batch_size: int = 4
@@ -124,7 +128,9 @@ class TrainOptions:
         """The configuration of the final model (with RROI when ``rroi``)."""
         changes = {k: getattr(self, k) for k in ("temporal", "backbone", "strategy") if getattr(self, k)}
         config = get_config(self.config, rroi=self.rroi, **changes)
-        return dataclasses.replace(config, signal_channel=True) if self.signal_channel else config
+        if self.signal_channel:
+            config = dataclasses.replace(config, signal_channel=True)
+        return apply_overrides(config, self.overrides)
 
     @property
     def resolved_precision(self) -> str:
@@ -141,6 +147,7 @@ class TrainOptions:
         """The options that differ from a saved run's in ways a resume cannot take (names)."""
         saved = json.loads(saved_json)
         mine = json.loads(self.to_json())
-        # an option added since the run was saved (signal_channel) had its default there
-        defaults = {f.name: f.default for f in dataclasses.fields(self) if f.default is not dataclasses.MISSING}
+        # an option added since the run was saved (signal_channel, overrides) had its default there (as JSON)
+        fields = [f for f in dataclasses.fields(self) if f.default is not dataclasses.MISSING]
+        defaults = {f.name: json.loads(json.dumps(f.default)) for f in fields}
         return sorted(k for k in mine if k not in RESUMABLE_CHANGES and saved.get(k, defaults.get(k)) != mine[k])

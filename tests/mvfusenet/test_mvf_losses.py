@@ -10,7 +10,7 @@ import torch
 
 from mvfusenet.config import LossSpec
 from mvfusenet.data import ObjectTargets, Targets
-from mvfusenet.losses import laplace_kl, mvfusenet_loss, sigmoid_focal_loss, trajectory_loss
+from mvfusenet.losses import detection_losses, laplace_kl, mvfusenet_loss, sigmoid_focal_loss, trajectory_loss
 from mvfusenet.model import DenseDetections, ModelOutput, TrajectoryOutput
 
 LN2 = math.log(2.0)
@@ -112,3 +112,39 @@ def test_total_loss_hand_values(centre_target):
     torch.testing.assert_close(out.trajectory, torch.tensor(traj_kl))
     torch.testing.assert_close(out.total, torch.tensor(cls + 0.2 * box + traj_kl))
     assert out.num_objects == 1
+
+
+def _two_objects(box: torch.Tensor) -> tuple[DenseDetections, Targets]:
+    """Two objects in one sample, of classes 0 and 1, at cells (0, 0) and (1, 1); predictions all 0."""
+    objects = ObjectTargets(
+        batch_index=torch.tensor([0, 0]), class_index=torch.tensor([0, 1]), cell=torch.tensor([[0, 0], [1, 1]]),
+        box=box, centre=torch.zeros(2, 2), yaw=torch.zeros(2), size=torch.ones(2, 2),
+        future=torch.zeros(2, 1, 2), future_valid=torch.ones(2, 1, dtype=torch.bool), track_id=torch.tensor([1, 2]),
+    )  # fmt: skip
+    dense = DenseDetections(cls_logits=torch.zeros(1, 3, 2, 2), box=torch.zeros(1, 3, 8, 2, 2))
+    return dense, Targets(torch.zeros(1, 3, 2, 2), objects)
+
+
+def test_per_class_smooth_l1_beta_hand_values():
+    box = torch.tensor([[0.5, -0.5, 1.0, 0, 0, 0, 0, 0], [0.5, 0, 0, 0, 0, 0, 0, 0]])
+    dense, targets = _two_objects(box)
+    _, reg = detection_losses(ModelOutput(dense, None), targets, LossSpec(smooth_l1_beta=(0.25, 1.0, 1.0)))
+    # class 0, beta 1/4: every |x| >= 1/4 is linear, |x| - 1/8; class 1, beta 1: 0.5^2 / 2
+    vehicle = (0.5 - 0.125) * 2 + (1.0 - 0.125)
+    torch.testing.assert_close(reg, torch.tensor((vehicle + 0.125) / 2))
+
+
+def test_one_beta_per_class_equal_to_one_for_all():
+    box = torch.randn(2, 8, generator=torch.Generator().manual_seed(3))
+    dense, targets = _two_objects(box)
+    out = ModelOutput(dense, None)
+    for beta in (1.0, 0.111):
+        _, one = detection_losses(out, targets, LossSpec(smooth_l1_beta=beta))
+        _, each = detection_losses(out, targets, LossSpec(smooth_l1_beta=(beta,) * 3))
+        torch.testing.assert_close(each, one)
+
+
+@pytest.mark.parametrize("beta", [(1.0, 1.0), (1.0, 0.0, 1.0), -1.0])
+def test_a_beta_list_of_the_wrong_length_or_sign_is_refused(beta):
+    with pytest.raises(ValueError, match="smooth_l1_beta"):
+        LossSpec(smooth_l1_beta=beta)
