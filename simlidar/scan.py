@@ -108,16 +108,21 @@ class Scanner:
         self.lidar = SpinningLidar(spec, static, threads=threads)
         self.meshes = ActorMeshes(self.lidar, scenario.all_vtypes, salt=scenario.name, cache_dir=cache_dir)
         self.fine_types = {m.vtype.name: fine for fine, members in scenario.fleet for m in members}
-        self._bodies: dict[tuple, EgoBody] = {}  # (id of the ego's asset, its height) -> its hits; a few
+        self._bodies: dict[tuple, EgoBody] = {}  # (id of the ego's asset, its height, the mount) -> its hits
         self.begin(scenario.seed, scenario.warmup)
 
     def set_static(self, static: LabelledMesh) -> None:
         """Scan another static world (a new sequence's); assets and their BVHs stay."""
         self.lidar.set_static(static)
 
-    def begin(self, seed: int, warmup: float) -> None:
+    def begin(self, seed: int, warmup: float, mount: np.ndarray | None = None) -> None:
         """Start a sequence: ``seed`` keys the sensor effects' random stream; frame 0 is the first step
-        after ``warmup``. Actors and tracks are forgotten; assets are kept."""
+        after ``warmup``; ``mount`` is this sequence's sensor -> vehicle pose (a mixture's drawn height;
+        None: the spec's as made). Actors and tracks are forgotten; assets are kept."""
+        if mount is not None:
+            self.spec = self.spec.with_overrides(mount=np.asarray(mount, dtype=np.float64))
+        else:
+            self.spec = self.lidar.spec  # the LiDAR casts in the sensor frame: it never reads the mount
         self.seed = int(seed)
         self.first_step = first_frame_step(warmup)
         self.window = StateWindow(TrackRegistry(), period=FRAME_PERIOD)
@@ -152,7 +157,7 @@ class Scanner:
         if self.spec.ego_body == "off":
             return None
         asset = self.meshes.ego_asset(ego)
-        key = (id(asset), float(ego.size[2]))
+        key = (id(asset), float(ego.size[2]), self.spec.mount.tobytes())
         body = self._bodies.get(key)
         if body is None:
             if len(self._bodies) >= 16:  # a long-lived scanner that met many egos keeps the recent ones

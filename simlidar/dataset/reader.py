@@ -30,7 +30,7 @@ from ..schema import (
     signal_count,
     spec,
 )
-from ..sensor import LidarSpec
+from ..sensor import LidarSpec, lifted_mount
 from ..sensor.weather import Weather
 from ..sweep import SECOND_RETURN_FIELDS, SecondReturn, Sweep, firing_fractions
 from .format import FORMAT_NAME, MANIFEST, READABLE_VERSIONS, frame_member, sequence_dir, shard_name
@@ -214,6 +214,26 @@ class Dataset(Sequence[Frame]):
         """Indices (into this dataset) of one sequence's frames."""
         ids = [i for i, loc in enumerate(self._locations) if loc.sequence == sequence]
         return range(ids[0], ids[-1] + 1) if ids else range(0)
+
+    def mount(self, sequence: int) -> np.ndarray:
+        """(4, 4) sensor -> vehicle of ``sequence``: the sensor's mount, raised by the height a mixture's
+        sequence drew (its record's ``mixture.mount_dz_m``, docs/dataset-format.md); the same array for
+        every sequence of a dataset without that draw."""
+        return self._mounts.get(sequence, self.sensor.mount)
+
+    @cached_property
+    def _mounts(self) -> dict[int, np.ndarray]:
+        out = {}
+        for seq in self.manifest["sequences"]:
+            dz = seq.get("mixture", {}).get("mount_dz_m")
+            if dz is not None:
+                out[int(seq["index"])] = lifted_mount(self.sensor.mount, dz)
+        return out
+
+    @property
+    def mounts_vary(self) -> bool:
+        """Whether the sequences were swept from mounts of their own (a mixture drawing the height)."""
+        return bool(self._mounts)
 
     @cached_property
     def roi(self) -> float:

@@ -178,7 +178,7 @@ def export_kitti(
     Frame ids count 000000, 000001, ... in dataset order. ``out`` must not exist unless ``force``.
     """
     locations = frame_locations(dataset, frames)
-    calib = calib_text(dataset.sensor.mount, dataset.level)
+    calibs: dict[int, str] = {}  # per sequence: a mixture may draw each one's mount height
     with output_dir(out, dataset.path, force) as root:
         dirs = {name: root / "training" / name for name in ("velodyne", "label_2", "calib")}
         for d in dirs.values():
@@ -190,6 +190,9 @@ def export_kitti(
             types = map_types(frame.types, frame.classes, TYPE_BY_TYPE, TYPE_BY_CLASS, "Misc")
             lines = labels_from_boxes(frame.boxes, types, frame.visibility, np.asarray(frame.num_points))
             (dirs["label_2"] / f"{fid}.txt").write_text("".join(lines), encoding="ascii")
+            calib = calibs.get(frame.sequence)
+            if calib is None:
+                calib = calibs[frame.sequence] = calib_text(dataset.mount(frame.sequence), dataset.level)
             (dirs["calib"] / f"{fid}.txt").write_text(calib, encoding="ascii")
             ids.append(fid)
             index.append(

@@ -183,7 +183,7 @@ class _Writer:
         m = dataset.manifest
         self.scenario = str(m.get("scenario", {}).get("name", "simlidar"))
         self.seed = m.get("seed")
-        self.sensor_from_ego = invert(dataset.sensor.mount)
+        self.sensor_from_ego = {}  # per sequence: a mixture may draw each one's mount height
         self.samples: dict[int, list[dict]] = {}  # per sequence, in order
         self.sample_data: dict[int, list[dict]] = {}
         self.ego_poses: list[dict] = []
@@ -195,6 +195,10 @@ class _Writer:
 
     def tok(self, *parts: object) -> str:
         return token(self.id, *parts)
+
+    def calib_token_of(self, seq: int) -> str:
+        """One calibrated_sensor for the dataset, or one per sequence where their mounts differ."""
+        return token(self.id, "calibrated_sensor", CHANNEL, seq) if self.ds.mounts_vary else self.calib_token
 
     def scene_name(self, seq: int) -> str:
         return f"scene-{seq:04d}"
@@ -213,7 +217,7 @@ class _Writer:
                 "token": sd_tok,
                 "sample_token": sample_tok,
                 "ego_pose_token": sd_tok,  # nuScenes shares the token between a sample_data and its pose
-                "calibrated_sensor_token": self.calib_token,
+                "calibrated_sensor_token": self.calib_token_of(f.sequence),
                 "filename": filename,
                 "fileformat": "pcd",
                 "width": 0,
@@ -224,7 +228,9 @@ class _Writer:
                 "next": "",
             }
         )
-        self.ego_poses.append(_pose_record(sd_tok, f.ego_pose @ self.sensor_from_ego, ts))
+        if f.sequence not in self.sensor_from_ego:
+            self.sensor_from_ego[f.sequence] = invert(self.ds.mount(f.sequence))
+        self.ego_poses.append(_pose_record(sd_tok, f.ego_pose @ self.sensor_from_ego[f.sequence], ts))
         world = transform_boxes(f.label_pose, f.boxes)  # upright in the world (docs/export.md)
         n = len(f.boxes)
         self.ann_parts.append(
@@ -372,9 +378,14 @@ class _Writer:
             )
         annotations, instances, categories = self._annotations()
         maps, logs = self._maps_and_logs(sequences)
-        mount = self.ds.sensor.mount @ SENSOR_FROM_LIDAR_TOP
-        calibrated = _pose_record(self.calib_token, mount)
-        calibrated.update({"sensor_token": self.sensor_token, "camera_intrinsic": []})
+        calibrated = []
+        mounts = [(self.calib_token, self.ds.sensor.mount)]
+        if self.ds.mounts_vary:
+            mounts = [(self.calib_token_of(seq), self.ds.mount(seq)) for seq in sequences]
+        for tok, mount in mounts:
+            record = _pose_record(tok, mount @ SENSOR_FROM_LIDAR_TOP)
+            record.update({"sensor_token": self.sensor_token, "camera_intrinsic": []})
+            calibrated.append(record)
         tables = {
             "category": [{"token": categories[n], "name": n, "description": d} for n, d in CATEGORIES],
             "attribute": [
@@ -382,7 +393,7 @@ class _Writer:
             ],
             "visibility": [{"token": t, "level": level, "description": d} for t, level, d, _ in VISIBILITY],
             "sensor": [{"token": self.sensor_token, "channel": CHANNEL, "modality": "lidar"}],
-            "calibrated_sensor": [calibrated],
+            "calibrated_sensor": calibrated,
             "ego_pose": self.ego_poses,
             "log": logs,
             "scene": scenes,

@@ -15,7 +15,7 @@ from ..dataset.format import FORMAT_NAME, FORMAT_VERSION, sequence_dir
 from ..errors import InputError
 from ..scan import sensor_for
 from ..scenario import FRAME_PERIOD, Scenario
-from ..sensor import LidarSpec, spec_to_dict
+from ..sensor import LidarSpec, lifted_mount, spec_to_dict
 from ..sensor.weather import Weather
 
 __all__ = [
@@ -76,8 +76,18 @@ class GenerationPlan:
 
     @property
     def spec(self) -> LidarSpec:
-        """The sensor every sequence is swept with."""
+        """The sensor every sequence is swept with (a mixture drawing the mount's height: each lifts
+        its mount by its own draw, see :meth:`spec_of`; the manifest records this one)."""
         return self.sensor if self.sensor is not None else sensor_for(self.scenario)
+
+    def spec_of(self, scenario: Scenario) -> LidarSpec:
+        """The sensor a sequence of ``scenario`` (the plan's, with the sequence's seed) is swept with:
+        :attr:`spec`, its mount raised by what the sequence drew (``mount_dz_m`` in its manifest record)."""
+        spec = self.spec
+        drawn = scenario.drawn
+        if drawn is None or drawn.mount_dz is None:
+            return spec
+        return spec.with_overrides(mount=lifted_mount(spec.mount, drawn.mount_dz))
 
     def as_dict(self) -> dict:
         """The plan as the manifest records it (also how a resumed run checks it is the same run)."""

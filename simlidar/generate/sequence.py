@@ -74,7 +74,7 @@ def run_sequence(
         with atomic_write(map_path) as f, map_layers_file(inputs.network, cache_dir=cache_dir).open("rb") as entry:
             shutil.copyfileobj(entry, f)
     scanner = _scanner_for(plan, scenario, world.mesh, threads, cache_dir)
-    scanner.begin(seq.seed, scenario.warmup)
+    scanner.begin(seq.seed, scenario.warmup, mount=plan.spec_of(scenario).mount)
     _scan_sequence(directory, plan, index, inputs, scenario, scanner, report)
 
 

@@ -13,6 +13,7 @@ A mixture file has a ``[mixture]`` table instead of ``[network]``, ``[traffic]``
     speed_scale = [0.8, 1.2]     # uniform factor on a generated network's speed limit
     lane_width = [3.0, 3.6]      # m, uniform, a generated network's lanes (optional)
     world = { interior_fill = [0.3, 0.95], tree_probability = [0.3, 1.0] }   # the world's style (optional)
+    mount_height = [-0.1, 0.2]   # m, uniform offset on the sensor's mounting height (optional)
 
     [mixture.weather]            # drawn per sequence (optional; else [weather] for all)
     clear = 0.7
@@ -43,6 +44,7 @@ __all__ = ["is_mixture", "mixture_from_mapping"]
 
 _TOP_KEYS = {"name", "description", "seed", "duration", "roi", "mixture", "sensor", "weather"}
 _SCALE_LIMITS = (0.1, 10.0)  # a factor outside this is a typo, not a variation
+_MOUNT_HEIGHT_LIMITS = (-1.0, 1.0)  # m: another roof rack or vehicle, not a sensor on the ground or a mast
 # The world's style a mixture may draw ([mixture.world]: a uniform range each), in WorldStyle's field order.
 _WORLD_LIMITS = {"interior_fill": (0.0, 1.0), "tall_fraction": (0.0, 1.0), "tree_probability": (0.0, 1.0),
                  "light_spacing": (5.0, 200.0)}  # fmt: skip
@@ -89,6 +91,8 @@ def mixture_from_mapping(
     scales = {key: _range(mix, key, _SCALE_LIMITS, [1.0, 1.0]) for key in ("traffic_scale", "speed_scale")}
     if mix.has("lane_width"):
         scales["lane_width"] = _range(mix, "lane_width", LANE_WIDTHS_M, None)
+    if mix.has("mount_height"):
+        scales["mount_height"] = _range(mix, "mount_height", _MOUNT_HEIGHT_LIMITS, None)
     world = mix.table("world")
     spans = [(key, _range(world, key, limits, None)) for key, limits in _WORLD_LIMITS.items() if world.has(key)]
     world.finish(set(_WORLD_LIMITS))

@@ -384,6 +384,7 @@ class MixtureDraw:
     lane_width: float | None = None
     world: tuple[tuple[str, float], ...] = ()  # (WorldStyle field, value) for each style drawn
     weather: Weather | None = None  # where the mixture draws the weather
+    mount_dz: float | None = None  # m, added to the sensor mount's height, where the mixture draws it
 
     def as_dict(self) -> dict:
         out = {"family": self.family, "traffic_scale": self.traffic_scale, "speed_scale": self.speed_scale}
@@ -393,6 +394,8 @@ class MixtureDraw:
             out["world"] = dict(self.world)
         if self.weather is not None:
             out["weather"] = self.weather.as_dict()
+        if self.mount_dz is not None:
+            out["mount_dz_m"] = self.mount_dz
         return out
 
 
@@ -420,11 +423,13 @@ class Mixture:
     world: tuple[tuple[str, tuple[float, float]], ...] = ()  # (WorldStyle field, uniform range), field order
     # (kind, weight, uniform range of its value or None for clear), weights normalised; () keeps ``weather``
     weathers: tuple[tuple[str, float, tuple[float, float] | None], ...] = ()
+    mount_height: tuple[float, float] | None = None  # m, uniform offset on the sensor's mounting height
     source: Path | None = None
 
     def draw(self, seed: int) -> Scenario:
-        """The scenario of ``seed``: family, traffic and speed factors, lane width and the world's
-        style from one generator of ``seed`` (in that order), so the same seed always draws the same."""
+        """The scenario of ``seed``: family, traffic and speed factors, lane width, the world's style,
+        the weather and the mount's height offset from one generator of ``seed`` (in that order, each
+        only where the mixture draws it), so the same seed always draws the same."""
         rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed, spawn_key=(MIXTURE_STREAM,))))
         weights = np.array([f.weight for f in self.families])
         family = self.families[int(rng.choice(len(weights), p=weights / weights.sum()))].scenario
@@ -433,6 +438,7 @@ class Mixture:
         width = None if self.lane_width is None else round(float(rng.uniform(*self.lane_width)), 2)
         style = tuple((key, round(float(rng.uniform(*span)), 3)) for key, span in self.world)
         weather = self._draw_weather(rng) if self.weathers else None
+        mount_dz = None if self.mount_height is None else round(float(rng.uniform(*self.mount_height)), 3)
         network = family.network
         generated = isinstance(network, GeneratedNetwork)
         if generated:
@@ -449,7 +455,7 @@ class Mixture:
         t = family.traffic
         drawn = MixtureDraw(
             family.name, traffic_scale, speed_scale if generated else None, width if generated else None, style,
-            weather,
+            weather, mount_dz,
         )  # fmt: skip
         return replace(
             family,

@@ -27,6 +27,7 @@ __all__ = [
     "SpecError",
     "known_presets",
     "level_from_sensor",
+    "lifted_mount",
     "load_spec",
     "mount_pose",
     "mount_roll_pitch",
@@ -300,6 +301,13 @@ def level_from_sensor(mount: np.ndarray) -> np.ndarray:
 def mount_pose(xyz, rpy) -> np.ndarray:
     """Sensor -> vehicle pose from a position (m) and roll, pitch, yaw (rad)."""
     return make_pose(rpy_matrix(*rpy), np.asarray(xyz, dtype=np.float64))
+
+
+def lifted_mount(mount: np.ndarray, dz: float) -> np.ndarray:
+    """A sensor -> vehicle ``mount`` raised by ``dz`` metres along the vehicle's up (another roof or rack)."""
+    out = np.array(mount, dtype=np.float64)
+    out[2, 3] += float(dz)
+    return out
 
 
 def _angles(data: dict, key: str, source: str) -> np.ndarray | None:

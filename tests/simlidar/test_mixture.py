@@ -8,6 +8,7 @@ from collections import Counter
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from simlidar import scenario as scenarios
@@ -248,3 +249,71 @@ def test_a_bad_world_table_is_refused(tmp_path, table, culprit):
     path.write_text(TINY.read_text() + f"\n[world]\n{table}\n")
     with pytest.raises(ScenarioError, match=re.escape(culprit)):
         scenarios.load(path, check_network=False)
+
+
+def test_a_drawn_mount_height_raises_each_sequences_sensor(tmp_path, world_cache, capsys):
+    """Every sequence swept from its own mount height: the manifest keeps the preset's mount and records
+    each draw; frames, boxes, ground returns and both exports follow the sequence's mount."""
+    import simlidar.dataset
+    from simlidar.classes import Semantic
+    from simlidar.dataset.containment import box_excess
+    from simlidar.export import export_kitti, export_nuscenes
+    from simlidar.generate import generate, make_plan
+    from simlidar.geometry import invert
+    from simlidar.sensor import load_spec
+
+    path = _write(
+        tmp_path,
+        f'name = "tiny-mount"\nduration = 1.0\nroi = 80.0\n[mixture]\nfamilies = {{ "{TINY}" = 1 }}\n'
+        "mount_height = [0.3, 0.9]\n",
+    )
+    scenario = scenarios.load(path)
+    plan = make_plan(scenario, path.read_text(), frames=6, frames_per_sequence=2, ideal=True)  # exact geometry
+    manifest = generate(tmp_path / "ds", plan, workers=1, cache_dir=world_cache)
+    preset = load_spec("hdl32e").mount
+    assert manifest["sensor"]["mount"] == preset.tolist()  # the preset's; each sequence's draw beside it
+    dz = [s["mixture"]["mount_dz_m"] for s in manifest["sequences"]]
+    assert all(0.3 <= d <= 0.9 for d in dz) and len(set(dz)) == 3
+    ds = simlidar.dataset.open(tmp_path / "ds")
+    assert ds.mounts_vary
+    for frame in ds:
+        k = frame.sequence
+        assert ds.mount(k)[2, 3] == pytest.approx(preset[2, 3] + dz[k], abs=1e-12)
+        vehicle = frame.ego_pose @ invert(ds.mount(k))
+        assert abs(vehicle[2, 3]) < 0.05  # the car stays on the flat road; its sensor went up
+        ground = frame.sweep.valid & (frame.sweep.label == Semantic.ROAD)
+        height = -np.median(frame.sweep.xyz[ground][:, 2])
+        assert height == pytest.approx(preset[2, 3] + dz[k], abs=0.05)  # the road seen from the raised sensor
+        assert box_excess(frame, frame.level_xyz).max() < 0.03  # boxes in the sensor frame hold their points
+    from simlidar.cli import main
+
+    assert main(["info", str(tmp_path / "ds")]) == 0
+    heights = [preset[2, 3] + d for d in dz]
+    assert f"mount:     {min(heights):.2f} to {max(heights):.2f} m high" in capsys.readouterr().out
+    # KITTI: each frame's calib is its sequence's mount
+    export_kitti(ds, tmp_path / "kitti")
+    index = json.loads((tmp_path / "kitti" / "simlidar-export.json").read_text())["frames"]
+    for entry in index:
+        text = (tmp_path / "kitti" / "training" / "calib" / f"{entry['id']}.txt").read_text()
+        row = next(line for line in text.splitlines() if line.startswith("Tr_imu_to_velo"))
+        assert float(row.split()[-1]) == pytest.approx(-(preset[2, 3] + dz[entry["sequence"]]), abs=1e-9)
+    # nuScenes: a calibrated sensor per scene, and ego poses of the vehicle
+    export_nuscenes(ds, tmp_path / "nus", version="v1.0-test")
+    tables = tmp_path / "nus" / "v1.0-test"
+    calibrated = {c["token"]: c for c in json.loads((tables / "calibrated_sensor.json").read_text())}
+    assert len(calibrated) == 3
+    sample_data = json.loads((tables / "sample_data.json").read_text())
+    poses = {p["token"]: p for p in json.loads((tables / "ego_pose.json").read_text())}
+    scenes = {s["token"]: int(s["name"].split("-")[1]) for s in json.loads((tables / "scene.json").read_text())}
+    samples = {s["token"]: scenes[s["scene_token"]] for s in json.loads((tables / "sample.json").read_text())}
+    for sd in sample_data:
+        k = samples[sd["sample_token"]]
+        assert calibrated[sd["calibrated_sensor_token"]]["translation"][2] == pytest.approx(ds.mount(k)[2, 3])
+        assert abs(poses[sd["ego_pose_token"]]["translation"][2]) < 0.05
+
+
+def test_a_mount_height_range_is_checked(tmp_path):
+    for value in ("[0.5, -0.5]", "[-2.0, 0.0]", "0.2"):
+        path = _write(tmp_path, f"[mixture]\nfamilies = {{ urban-grid = 1 }}\nmount_height = {value}\n")
+        with pytest.raises(ScenarioError, match=r"mixture\.mount_height: expected \[low, high\] with -1 <= low"):
+            scenarios.load(path, check_network=False)
