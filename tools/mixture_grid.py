@@ -43,7 +43,8 @@ def main() -> None:
     captions = []
     for drawn, image in tiles:
         speed = "" if drawn["speed_scale"] is None else f", speed limit x{drawn['speed_scale']:.2f}"
-        captions.append((f"{drawn['family']}: traffic x{drawn['traffic_scale']:.2f}{speed}", image))
+        mount = "" if "mount_dz_m" not in drawn else f", sensor {drawn['mount_dz_m']:+.2f} m"
+        captions.append((f"{drawn['family']}: traffic x{drawn['traffic_scale']:.2f}{speed}{mount}", image))
     save_grid(captions, args.out)
     print(f"{args.out}: {', '.join(d['family'] for d, _ in tiles)}")
 
