@@ -1,9 +1,8 @@
 """MVFuseNet configurations: grids, layer tables, losses, decoding, augmentation and the ablation variant.
 
-Every configuration is a tree of frozen dataclasses, validated on construction: an inconsistent grid
-(a ROI that is not a whole number of cells, an RV width the U-Net cannot halve exactly, ...) raises a
-``ValueError`` that names the field. The paper's Figure 3 (the layer tables) is lost; the widths and
-depths below are our choice and are written out in ``docs/mvfusenet.md``.
+Every configuration is a tree of frozen dataclasses, validated on construction: an inconsistent grid (a ROI
+that is not a whole number of cells, an RV width the U-Net cannot halve exactly, ...) raises a ``ValueError``
+that names the field. The paper's Figure 3 (the layer tables) is lost; our widths are in ``docs/mvfusenet.md``.
 
 Named configurations (``get_config(name)``):
 
@@ -64,6 +63,12 @@ CENTRE_TARGETS = ("cell", "gaussian")
 def _positive(name: str, value: float) -> None:
     if not value > 0:
         raise ValueError(f"{name} must be positive, got {value!r}")
+
+
+def _per_class(name: str, values) -> tuple[float, ...]:  # one float per detection class (a loaded dict: a list)
+    if len(values) != len(DETECTION_CLASSES):
+        raise ValueError(f"{name} needs one value per detection class ({len(DETECTION_CLASSES)}), got {len(values)}")
+    return tuple(float(v) for v in values)
 
 
 def _whole(name: str, numerator: float, denominator: float) -> int:
@@ -311,6 +316,8 @@ class TrajectorySpec:
                     heading, as the rotated ROI does) rather than the sensor's axes (the default). The
                     paper does not say; 300 steps of `small` in the actor's frame gave no better L2 and
                     lower AP on the default scenario, and at inference a wrong box yaw turns the forecast.
+    speed_scale_mps: per class, > 0: waypoint k is the head's output times this speed times (k + 1) sweep
+                    periods, numbers near 1 at every horizon; 0 (default): raw metres (BENCHMARKS.md).
     """
 
     horizon: int = 30
@@ -320,10 +327,14 @@ class TrajectorySpec:
     rroi_channels: int = 32
     rroi_convs: int = 3
     actor_frame: tuple[bool, ...] = (False, False, False)
+    speed_scale_mps: tuple[float, ...] = (0.0, 0.0, 0.0)
 
     def __post_init__(self) -> None:
         for name in ("horizon", "hidden", "rroi_m", "rroi_cells", "rroi_channels"):
             _positive(f"trajectory.{name}", getattr(self, name))
+        object.__setattr__(self, "speed_scale_mps", _per_class("trajectory.speed_scale_mps", self.speed_scale_mps))
+        if min(self.speed_scale_mps) < 0:
+            raise ValueError("trajectory.speed_scale_mps must be non-negative")
         if len(self.actor_frame) != len(DETECTION_CLASSES):
             raise ValueError(f"trajectory.actor_frame needs one flag per detection class ({len(DETECTION_CLASSES)})")
         if self.rroi_convs < 0:
@@ -342,9 +353,8 @@ class LossSpec:
                       negatives (CenterNet's penalty-reduced focal loss, the "centerdet" the paper cites).
     gaussian_overlap: the Gaussian's radius is the largest centre shift that keeps this box IoU
                       (CornerNet's rule); at least ``gaussian_min_radius`` cells.
-    smooth_l1_beta:   where the box loss turns from quadratic to linear: one for every class, or one
-                      per detection class (a vehicle's heading wants a small one, a walker's box not;
-                      BENCHMARKS.md, "Box regression").
+    smooth_l1_beta:   where the box loss turns from quadratic to linear: one for every class, or one per
+                      detection class (BENCHMARKS.md, "Box regression").
     """
 
     focal_gamma: float = 2.0
@@ -363,12 +373,8 @@ class LossSpec:
             raise ValueError("loss.focal_gamma must be non-negative")
         if not 0.0 <= self.focal_alpha <= 1.0:
             raise ValueError("loss.focal_alpha must be in [0, 1]")
-        if isinstance(self.smooth_l1_beta, list | tuple):  # a checkpoint's dict may hold a list
-            object.__setattr__(self, "smooth_l1_beta", tuple(float(b) for b in self.smooth_l1_beta))
-            if len(self.smooth_l1_beta) != len(DETECTION_CLASSES):
-                raise ValueError(
-                    f"loss.smooth_l1_beta needs one value or one per detection class ({len(DETECTION_CLASSES)})"
-                )
+        if isinstance(self.smooth_l1_beta, list | tuple):
+            object.__setattr__(self, "smooth_l1_beta", _per_class("loss.smooth_l1_beta", self.smooth_l1_beta))
         for beta in self.smooth_l1_beta if isinstance(self.smooth_l1_beta, tuple) else (self.smooth_l1_beta,):
             _positive("loss.smooth_l1_beta", beta)
         _positive("loss.gt_laplace_scale", self.gt_laplace_scale)

@@ -177,6 +177,10 @@ class TrajectoryHeads(nn.Module):
         self.rroi_class = tuple(c == Semantic.VEHICLE and config.variant.rroi for c in DETECTION_CLASSES)
         # The rotated ROI is aligned with the actor; a centre-cell head by ``actor_frame``.
         self.in_actor_frame = tuple(r or a for r, a in zip(self.rroi_class, spec.actor_frame, strict=True))
+        # (C, T) metres per unit of output at each horizon (TrajectorySpec.speed_scale_mps; 1 where raw metres)
+        ahead = torch.arange(1, spec.horizon + 1, dtype=torch.float32) * config.sweep_period_s
+        speed = torch.tensor(spec.speed_scale_mps, dtype=torch.float32)[:, None]
+        self.register_buffer("waypoint_unit", torch.where(speed > 0, speed * ahead, 1.0), persistent=False)
         self.heads = nn.ModuleList(
             RROITrajectoryHead(in_channels, spec, config.bev.roi_m, config.bev.out_cell_m)
             if rroi
@@ -195,8 +199,9 @@ class TrajectoryHeads(nn.Module):
             raw = raw.index_copy(0, idx, head(features, queries.select(idx)))
             if self.in_actor_frame[k]:
                 frame_yaw = frame_yaw.index_copy(0, idx, queries.yaw[idx].to(features.dtype))
+        unit = self.waypoint_unit.to(raw.dtype)[queries.class_index][..., None]  # (M, T, 1)
         return TrajectoryOutput(
-            offset=raw[..., :2],
+            offset=raw[..., :2] * unit,
             log_scale=raw[..., 2:],
             frame_yaw=frame_yaw,
             origin=queries.centre.to(features.dtype),

@@ -44,7 +44,10 @@ def test_each_kind_of_value_is_read_as_its_field():
         ("decode.pre_nms_top_k=1.5", "--set decode.pre_nms_top_k: expected an int, got '1.5'"),
         ("signal_channel=yes", "--set signal_channel: expected true or false, got 'yes'"),
         ("loss.focal_alpha=2", "--set loss.focal_alpha: loss.focal_alpha must be in [0, 1]"),
-        ("loss.smooth_l1_beta=0.1,1", "--set loss.smooth_l1_beta: loss.smooth_l1_beta needs one value or one per"),
+        (
+            "loss.smooth_l1_beta=0.1,1",
+            "--set loss.smooth_l1_beta: loss.smooth_l1_beta needs one value per detection class (3), got 2",
+        ),
         ("decode.nms_iou=0.1", "--set decode.nms_iou: decode.nms_iou needs one threshold per class"),
         ("loss.box_weight", "--set 'loss.box_weight': expected KEY=VALUE"),
         ("=3", "--set '=3': expected KEY=VALUE"),

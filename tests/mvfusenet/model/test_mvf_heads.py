@@ -63,3 +63,28 @@ def test_waypoints_rotate_out_of_the_prediction_frame():
     )  # fmt: skip
     torch.testing.assert_close(t.waypoints(), torch.tensor([[[10.0, 0.0], [8.0, -1.0]]]))
     torch.testing.assert_close(t.scale(), torch.ones(1, 2, 2))
+
+
+def test_a_speed_scale_turns_each_output_into_that_speeds_travel():
+    """speed_scale_mps: waypoint k = output x speed x (k + 1) sweep periods for that class; 0 keeps metres."""
+    from dataclasses import replace
+
+    from mvfusenet.model.heads import TrajectoryHeads
+
+    config = get_config("tiny", rroi=False)
+    scaled = replace(config, trajectory=replace(config.trajectory, speed_scale_mps=(10.0, 0.0, 5.0)))
+    torch.manual_seed(0)
+    plain = TrajectoryHeads(config, 4)
+    heads = TrajectoryHeads(scaled, 4)
+    heads.load_state_dict(plain.state_dict())  # the same weights: no parameter or buffer is saved for the scale
+    features = torch.randn(1, 4, 8, 8)
+    q = ActorQueries(
+        batch_index=torch.zeros(3, dtype=torch.long), class_index=torch.tensor([0, 1, 2]),
+        cell=torch.tensor([[1, 1], [2, 2], [3, 3]]), centre=torch.zeros(3, 2), yaw=torch.zeros(3),
+    )  # fmt: skip
+    a, b = plain(features, q), heads(features, q)
+    ahead = torch.arange(1, config.trajectory.horizon + 1) * config.sweep_period_s
+    torch.testing.assert_close(b.offset[0], a.offset[0] * (10.0 * ahead)[:, None])
+    torch.testing.assert_close(b.offset[1], a.offset[1])  # 0: raw metres, the same bits
+    torch.testing.assert_close(b.offset[2], a.offset[2] * (5.0 * ahead)[:, None])
+    torch.testing.assert_close(b.log_scale, a.log_scale)
