@@ -85,6 +85,6 @@ def test_a_speed_scale_turns_each_output_into_that_speeds_travel():
     a, b = plain(features, q), heads(features, q)
     ahead = torch.arange(1, config.trajectory.horizon + 1) * config.sweep_period_s
     torch.testing.assert_close(b.offset[0], a.offset[0] * (10.0 * ahead)[:, None])
-    torch.testing.assert_close(b.offset[1], a.offset[1])  # 0: raw metres, the same bits
+    assert torch.equal(b.offset[1], a.offset[1])  # 0: raw metres, the same bits
     torch.testing.assert_close(b.offset[2], a.offset[2] * (5.0 * ahead)[:, None])
     torch.testing.assert_close(b.log_scale, a.log_scale)
