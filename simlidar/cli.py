@@ -271,8 +271,8 @@ def _cmd_info(args: argparse.Namespace) -> None:
                 k[0], k[1] = k[0] + 1, k[1] + n
         if counts:
             print(f"{label + ':':<11}" + ", ".join(f"{v} {k} seq / {n} frames" for v, (k, n) in sorted(counts.items())))
-    heights = [dataset.mount(s["index"])[2, 3] for s in m["sequences"] if "mount_dz_m" in s.get("mixture", {})]
-    if heights:
+    if dataset.mounts_vary:  # the reader knows where a mixture records each sequence's mount
+        heights = [dataset.mount(int(s["index"]))[2, 3] for s in m["sequences"]]
         low, high, preset = min(heights), max(heights), spec.mount[2, 3]
         print(f"mount:     {low:.2f} to {high:.2f} m high over the sequences (the preset's {preset:.2f})")
     if len(summary.points):

@@ -119,10 +119,9 @@ class Scanner:
         """Start a sequence: ``seed`` keys the sensor effects' random stream; frame 0 is the first step
         after ``warmup``; ``mount`` is this sequence's sensor -> vehicle pose (a mixture's drawn height;
         None: the spec's as made). Actors and tracks are forgotten; assets are kept."""
+        self.spec = self.lidar.spec  # the LiDAR casts in the sensor frame: it never reads the mount
         if mount is not None:
             self.spec = self.spec.with_overrides(mount=np.asarray(mount, dtype=np.float64))
-        else:
-            self.spec = self.lidar.spec  # the LiDAR casts in the sensor frame: it never reads the mount
         self.seed = int(seed)
         self.first_step = first_frame_step(warmup)
         self.window = StateWindow(TrackRegistry(), period=FRAME_PERIOD)
